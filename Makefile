@@ -1,0 +1,52 @@
+# Quick start: `make demo`, then `make test`. Both set everything up first.
+# As root on Debian/Ubuntu the missing system packages are installed with apt.
+
+PY      ?= python3
+VENV    := .venv
+BIN     := $(VENV)/bin
+STAMP   := $(VENV)/.installed
+# EGL + Mesa's software rasterizer (llvmpipe) for headless rendering; glslang, SPIRV-Tools and
+# SPIRV-Cross translate HLSL submissions.
+APT_PACKAGES := libegl1 libgl1 libegl-mesa0 libgl1-mesa-dri glslang-tools spirv-tools spirv-cross
+
+.PHONY: setup system-packages demo test lint bench assets clean
+
+setup: system-packages $(STAMP)
+
+system-packages:
+	@missing=""; for p in $(APT_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	    echo "installing system packages:$$missing"; \
+	    DEBIAN_FRONTEND=noninteractive apt-get update -qq && \
+	    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing >/dev/null; \
+	  else \
+	    echo "warning: missing system packages:$$missing (run 'sudo apt-get install$$missing')"; \
+	  fi; \
+	fi
+
+$(STAMP): pyproject.toml
+	$(PY) -m venv $(VENV)
+	$(BIN)/pip install -q --upgrade pip
+	$(BIN)/pip install -q -e '.[test]'
+	touch $(STAMP)
+
+demo: setup
+	$(BIN)/shader-grader render reference_shaders/normal_mapping_blinn.frag --exercise normal-mapping --out demo-out/normal-mapping
+	$(BIN)/shader-grader render reference_shaders/shadow_mapping.frag --exercise shadow-mapping --out demo-out/shadow-mapping
+
+test: setup
+	$(BIN)/ruff check grader tests scripts benchmarks
+	$(BIN)/mypy
+	$(BIN)/pytest -q
+
+bench: setup
+	$(BIN)/python benchmarks/bench_render.py
+
+assets: setup
+	$(BIN)/python scripts/make_assets.py
+
+clean:
+	rm -rf $(VENV) demo-out .pytest_cache .mypy_cache .ruff_cache

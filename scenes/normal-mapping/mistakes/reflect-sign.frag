@@ -1,0 +1,43 @@
+// mistake: reflect-sign
+// title: The reflected light vector points the wrong way (reflect(l, n) instead of reflect(-l, n))
+// hint: GLSL's reflect(I, n) expects the incident direction, pointing towards the surface. With l pointing from the surface to the light, write "vec3 r = reflect(-l, n);" and then "pow(max(dot(r, v), 0.0), shininess)".
+// checks: specular, image_match
+#version 330 core
+
+in vec3 worldPos;
+in vec3 worldNormal;
+in vec3 worldTangent;
+in vec3 worldBitangent;
+in vec2 uv;
+in vec3 lightDirTS;
+in vec3 viewDirTS;
+
+uniform sampler2D diffuseMap;
+uniform sampler2D normalMap;
+uniform vec3  lightPos;
+uniform vec3  eyePos;
+uniform vec3  lightColor;
+uniform float kAmbient;
+uniform float kDiffuse;
+uniform float kSpecular;
+uniform float shininess;
+
+out vec4 fragColor;
+
+void main()
+{
+    mat3 TBN = mat3(normalize(worldTangent), normalize(worldBitangent), normalize(worldNormal));
+    vec3 nTS = texture(normalMap, uv).rgb * 2.0 - 1.0;
+    vec3 n = normalize(TBN * nTS);
+
+    vec3 l = normalize(lightPos - worldPos);
+    vec3 v = normalize(eyePos - worldPos);
+    // MISTAKE: must be reflect(-l, n)
+    vec3 r = reflect(l, n);
+    vec3 albedo = texture(diffuseMap, uv).rgb;
+
+    vec3 ambient  = kAmbient * albedo;
+    vec3 diffuse  = kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor;
+    vec3 specular = kSpecular * pow(max(dot(r, v), 0.0), shininess) * lightColor;
+    fragColor = vec4(ambient + diffuse + specular, 1.0);
+}

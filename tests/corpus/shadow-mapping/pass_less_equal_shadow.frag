@@ -1,0 +1,38 @@
+// expect: pass
+// note: shadow test with <= (stored <= depth - bias => shadow), otherwise the template unchanged
+#version 330 core
+
+in vec3 worldPos;
+in vec3 worldNormal;
+in vec2 uv;
+in vec4 lightClipPos;
+in vec4 viewPosLight;
+
+uniform sampler2D diffuseMap;
+uniform sampler2D shadowMap;
+uniform float xMaxDepth;
+uniform vec3  lightPos;
+uniform vec3  lightDir;
+uniform float spotCosOuter;
+uniform float spotCosInner;
+uniform vec3  lightColor;
+uniform float kAmbient;
+uniform float kDiffuse;
+
+out vec4 fragColor;
+
+void main()
+{
+    vec3 n = normalize(worldNormal);
+    vec3 l = normalize(lightPos - worldPos);
+    vec3 albedo = texture(diffuseMap, uv).rgb;
+    float spot = smoothstep(spotCosOuter, spotCosInner, dot(normalize(worldPos - lightPos), lightDir));
+
+    float diff = max(dot(n, l), 0.0);
+
+    vec2 texC = (lightClipPos.xy / lightClipPos.w) * 0.5 + 0.5;
+    if (texture(shadowMap, texC).x <= viewPosLight.z / xMaxDepth - 0.01)
+        diff = 0.0;   // shadow
+
+    fragColor = vec4(kAmbient * albedo + kDiffuse * diff * spot * albedo * lightColor, 1.0);
+}

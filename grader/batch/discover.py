@@ -1,0 +1,453 @@
+"""Find the students and their files in a folder or a zip, in any of Moodle's layouts.
+
+The zip is never extracted: entries are read in memory, each read bounded, so a name with ``..``,
+an absolute path or a link cannot write anywhere and a zip bomb costs at most the bounds below.
+Entry names are normalized (``\\`` to ``/``, drive letters, ``.``/``..`` and empty parts dropped,
+Unicode NFC) only to group files by student.
+
+Moodle layouts (``NAME`` has Moodle's ``_`` replaced by spaces, ``ID`` is the participant id of
+the grading worksheet's ``Participant ID``):
+
+- ≥ 4.1, "download submissions in folders": ``NAME_ID_assignsubmission_file/<subfolders>/<file>``
+- 3.1–4.0: the same folder name with a trailing ``_``
+- folders off: ``NAME_ID_assignsubmission_file_<filename>``
+- online text: ``NAME_ID_assignsubmission_onlinetext[_]/onlinetext.html`` (or ``…_onlinetext.html``)
+
+Outside Moodle: a folder of files (one student per file, named by its stem) or of per-student
+folders (one student per folder).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import stat
+import unicodedata
+import zipfile
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path, PurePosixPath
+
+from grader.errors import GraderError
+
+#: Largest student file read, in bytes (the core's own reader checks the same bound).
+MAX_FILE_BYTES = 256 * 1024
+#: Most zip entries (or folder files) looked at; the rest are ignored with a warning.
+MAX_ENTRIES = 50_000
+#: Most bytes read (uncompressed) from the whole input; further reads fail as "limit exceeded".
+MAX_TOTAL_READ = 1024 * 1024 * 1024
+
+_JUNK_PARTS = {"__macosx", ".ds_store", "thumbs.db", "desktop.ini", ".git", ".svn"}
+
+
+class ReadLimitExceeded(Exception):
+    """The whole input's read budget is used up (a zip bomb or an absurdly big download)."""
+
+
+@dataclass(frozen=True)
+class StudentFile:
+    """One file of a submission: its path inside the submission, and how to read it (bounded)."""
+
+    path: str
+    size: int
+    read: Callable[[int], bytes] = field(repr=False, compare=False)
+    #: The Moodle plugin that exported it ("file", "onlinetext") or None outside Moodle.
+    plugin: str | None = None
+    #: Its (normalized) path in the input, e.g. ``Ana_123_assignsubmission_file/a/b.frag``.
+    origin: str = ""
+    #: A symbolic link: listed so the student hears about it, never read.
+    link: bool = False
+
+
+@dataclass
+class Submission:
+    """A student's submission as found in the input."""
+
+    key: str
+    name: str
+    participant: str | None
+    #: The submission folder (or folder-off prefix) as named in the download, for feedback.zip.
+    folder: str | None
+    files: list[StudentFile] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+
+@dataclass
+class Discovery:
+    """Everything found in the input."""
+
+    submissions: list[Submission]
+    layout: str
+    warnings: list[str]
+
+
+class _Budget:
+    def __init__(self, total: int) -> None:
+        self.left = total
+
+    def take(self, n: int) -> None:
+        self.left -= n
+        if self.left < 0:
+            raise ReadLimitExceeded(f"the input's read limit of {MAX_TOTAL_READ} bytes is exceeded")
+
+
+@dataclass(frozen=True)
+class _Entry:
+    parts: tuple[str, ...]
+    size: int
+    read: Callable[[int], bytes]
+    #: "file", "link" (a symbolic link: never followed, shown to the student) or "dir".
+    kind: str = "file"
+
+
+def _no_read(limit: int) -> bytes:
+    raise OSError("a symbolic link is not followed")
+
+
+def normalize_entry_name(name: str) -> tuple[str, ...]:
+    """The safe relative parts of an archive name: never absolute, never with ``..``."""
+    name = unicodedata.normalize("NFC", name.replace("\\", "/"))
+    parts = []
+    for i, part in enumerate(name.split("/")):
+        if i == 0 and re.fullmatch(r"[A-Za-z]:", part):
+            continue
+        if part in ("", ".", ".."):
+            continue
+        part = "".join(ch for ch in part if ch >= " " and ch != "\x7f")
+        if part:
+            parts.append(part)
+    return tuple(parts)
+
+
+def _fix_zip_name(info: zipfile.ZipInfo) -> str:
+    """Entries without the UTF-8 flag are decoded as cp437 by zipfile; most are really UTF-8."""
+    if info.flag_bits & 0x800:
+        return info.filename
+    try:
+        return info.filename.encode("cp437").decode("utf-8")
+    except (UnicodeEncodeError, UnicodeDecodeError):
+        return info.filename
+
+
+def _zip_entries(zf: zipfile.ZipFile, budget: _Budget, warnings: list[str]) -> Iterator[_Entry]:
+    infos = zf.infolist()
+    if len(infos) > MAX_ENTRIES:
+        warnings.append(f"the zip has {len(infos)} entries; only the first {MAX_ENTRIES} are used")
+        infos = infos[:MAX_ENTRIES]
+    for info in infos:
+        mode = info.external_attr >> 16
+        name = _fix_zip_name(info)
+        if info.is_dir():
+            dparts = normalize_entry_name(name)
+            if dparts:
+                yield _Entry(dparts, 0, _no_read, "dir")
+            continue
+        if stat.S_ISLNK(mode):
+            warnings.append(f"zip entry {name!r} is a symbolic link: not followed")
+            lparts = normalize_entry_name(name)
+            if lparts:
+                yield _Entry(lparts, 0, _no_read, "link")
+            continue
+        if mode and not stat.S_ISREG(mode) and stat.S_IFMT(mode):
+            warnings.append(f"zip entry {name!r} is not a regular file: ignored")
+            continue
+        parts = normalize_entry_name(name)
+        if not parts:
+            continue
+        raw_parts = name.replace("\\", "/").split("/")
+        if ".." in raw_parts or name.startswith("/") or re.match(r"[A-Za-z]:", name):
+            warnings.append(f"zip entry {name!r} has an unsafe path: read as {'/'.join(parts)!r}")
+        yield _Entry(parts, info.file_size, _zip_reader(zf, info, budget))
+
+
+def _zip_reader(
+    zf: zipfile.ZipFile, info: zipfile.ZipInfo, budget: _Budget
+) -> Callable[[int], bytes]:
+    def read(limit: int) -> bytes:
+        # The declared size can lie; the stream is read in chunks and stopped at the limit.
+        chunks: list[bytes] = []
+        got = 0
+        try:
+            with zf.open(info) as fh:
+                while got < limit:
+                    chunk = fh.read(min(65536, limit - got))
+                    if not chunk:
+                        break
+                    budget.take(len(chunk))
+                    chunks.append(chunk)
+                    got += len(chunk)
+        except (zipfile.BadZipFile, OSError, NotImplementedError, EOFError, RuntimeError) as exc:
+            # RuntimeError: encrypted entry; zlib errors arrive as zipfile.BadZipFile/OSError.
+            raise OSError(f"cannot read {info.filename!r} from the zip: {exc}") from exc
+        except Exception as exc:  # zlib.error and friends: a corrupt entry is the student's problem
+            raise OSError(f"cannot read {info.filename!r} from the zip: {exc}") from exc
+        return b"".join(chunks)
+
+    return read
+
+
+def _folder_entries(
+    root: Path, budget: _Budget, warnings: list[str], exclude: Path | None
+) -> Iterator[_Entry]:
+    count = 0
+    excluded = exclude.resolve() if exclude else None
+    for dirpath, dirnames, filenames in os.walk(root, followlinks=False):
+        here = Path(dirpath)
+        keep = []
+        for d in sorted(dirnames):
+            p = here / d
+            if p.is_symlink():
+                warnings.append(f"{p} is a symbolic link: ignored")
+            elif excluded is not None and p.resolve() == excluded:
+                continue
+            else:
+                keep.append(d)
+        dirnames[:] = keep
+        for name in sorted(filenames):
+            p = here / name
+            try:
+                st = p.lstat()
+            except OSError as exc:
+                warnings.append(f"cannot stat {p}: {exc}")
+                continue
+            if stat.S_ISLNK(st.st_mode):
+                warnings.append(f"{p} is a symbolic link: not followed")
+                parts = normalize_entry_name(p.relative_to(root).as_posix())
+                if parts:
+                    yield _Entry(parts, 0, _no_read, "link")
+                continue
+            if not stat.S_ISREG(st.st_mode):
+                continue
+            count += 1
+            if count > MAX_ENTRIES:
+                warnings.append(f"more than {MAX_ENTRIES} files; the rest are ignored")
+                return
+            rel = p.relative_to(root).as_posix()
+            parts = normalize_entry_name(rel)
+            if parts:
+                yield _Entry(parts, st.st_size, _file_reader(p, budget))
+
+
+def _file_reader(path: Path, budget: _Budget) -> Callable[[int], bytes]:
+    def read(limit: int) -> bytes:
+        flags = os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0)
+        fd = os.open(path, flags)
+        try:
+            if not stat.S_ISREG(os.fstat(fd).st_mode):
+                raise OSError(f"{path} is not a regular file")
+            chunks: list[bytes] = []
+            got = 0
+            while got < limit:
+                chunk = os.read(fd, min(65536, limit - got))
+                if not chunk:
+                    break
+                budget.take(len(chunk))
+                chunks.append(chunk)
+                got += len(chunk)
+            return b"".join(chunks)
+        finally:
+            os.close(fd)
+
+    return read
+
+
+def _is_junk(parts: tuple[str, ...]) -> bool:
+    for p in parts:
+        low = p.lower()
+        if low in _JUNK_PARTS:
+            return True
+    last = parts[-1]
+    return last.startswith("._") or last.startswith("~$")
+
+
+_MOODLE_RE = re.compile(
+    r"^(?P<name>.+?)_(?P<id>\d+)_(?P<type>assign(?:submission|feedback))_(?P<plugin>[a-z0-9]+)"
+    r"(?:_(?P<rest>.*))?$"
+)
+
+
+@dataclass(frozen=True)
+class MoodlePart:
+    """A path part in Moodle's ``fullname_participant_plugintype_pluginname[_rest]`` form."""
+
+    name: str
+    participant: str
+    plugintype: str
+    plugin: str
+    rest: str
+    trailing_underscore: bool
+
+
+def parse_moodle_part(part: str) -> MoodlePart | None:
+    """Parse one path part the way Moodle's feedback-zip importer does (split on ``_``, 5 ways)."""
+    info = part.split("_", 4)
+    if len(info) >= 4 and info[1].isdigit() and info[2].startswith("assign") and info[3]:
+        rest = info[4] if len(info) == 5 else ""
+        return MoodlePart(info[0], info[1], info[2], info[3], rest, len(info) == 5)
+    m = _MOODLE_RE.match(part)  # a name with "_" in it (not made by Moodle, but seen)
+    if m:
+        rest = m.group("rest")
+        return MoodlePart(
+            m.group("name"), m.group("id"), m.group("type"), m.group("plugin"), rest or "",
+            rest is not None,
+        )
+    return None
+
+
+_UNSAFE_KEY = re.compile(r'[\\/:*?"<>|\x00-\x1f\x7f]')
+
+
+def _sort_text(text: str) -> str:
+    base = unicodedata.normalize("NFKD", text.replace("đ", "d").replace("Đ", "D"))
+    return "".join(ch for ch in base if not unicodedata.combining(ch)).casefold()
+
+
+def student_key(text: str) -> str:
+    """A file-name-safe key that keeps spaces and Croatian letters."""
+    key = _UNSAFE_KEY.sub("_", unicodedata.normalize("NFC", text)).strip(" .")
+    while len(key.encode("utf-8")) > 180:
+        key = key[:-1]
+    return key or "unnamed"
+
+
+def _strip_wrappers(entries: list[_Entry], *, is_zip: bool) -> list[_Entry]:
+    """Drop a single common top-level folder (a TA who zipped the extracted download).
+
+    It is a wrapper when it holds Moodle submission folders or, in a zip, several items; a
+    folder given as PATH holding a single folder is taken as one student's folder.
+    """
+    while entries:
+        if any(e.kind == "dir" and len(e.parts) == 1 for e in entries) and len(
+                {e.parts[0] for e in entries}) == 1:
+            entries = [e for e in entries if not (e.kind == "dir" and len(e.parts) == 1)]
+        firsts = {e.parts[0] for e in entries}
+        if len(firsts) != 1 or any(len(e.parts) < 2 for e in entries):
+            return entries
+        if parse_moodle_part(next(iter(firsts))) is not None:
+            return entries
+        children = {e.parts[1] for e in entries}
+        moodle_inside = any(parse_moodle_part(c) is not None for c in children)
+        if not (moodle_inside or (is_zip and len(children) > 1)):
+            return entries
+        entries = [_Entry(e.parts[1:], e.size, e.read, e.kind) for e in entries
+                   if len(e.parts) > 1]
+    return entries
+
+
+def discover(path: Path, *, exclude: Path | None = None) -> tuple[Discovery, Callable[[], None]]:
+    """Find the submissions under ``path`` (a folder or a zip). Returns them and a closer."""
+    warnings: list[str] = []
+    budget = _Budget(MAX_TOTAL_READ)
+    closer: Callable[[], None] = lambda: None  # noqa: E731
+    if path.is_dir():
+        entries = list(_folder_entries(path, budget, warnings, exclude))
+    elif path.is_file() and zipfile.is_zipfile(path):
+        try:
+            zf = zipfile.ZipFile(path)
+        except (zipfile.BadZipFile, OSError) as exc:
+            raise GraderError(f"{path}: not a readable zip file: {exc}") from exc
+        closer = zf.close
+        entries = list(_zip_entries(zf, budget, warnings))
+    elif path.exists():
+        raise GraderError(f"{path}: not a folder or a zip file")
+    else:
+        raise GraderError(f"{path}: no such file or folder")
+
+    entries = [e for e in entries if not _is_junk(e.parts)]
+    entries = _strip_wrappers(entries, is_zip=not path.is_dir())
+    subs, layout = _group(entries, warnings)
+    if layout == "plain" and path.is_dir():
+        # An empty per-student folder is a student without files: they get a report too.
+        known = {s.name for s in subs}
+        for child in sorted(path.iterdir()):
+            name = unicodedata.normalize("NFC", child.name)
+            if (child.is_dir() and not child.is_symlink() and name not in known
+                    and not _is_junk((name,)) and not name.startswith(".")
+                    and (exclude is None or child.resolve() != exclude.resolve())):
+                subs.append(Submission(key=student_key(name), name=name, participant=None,
+                                       folder=name))
+        subs.sort(key=lambda s: _sort_text(s.name))
+    return Discovery(subs, layout, warnings), closer
+
+
+def _group(entries: list[_Entry], warnings: list[str]) -> tuple[list[Submission], str]:
+    by_key: dict[tuple[str, str | None], Submission] = {}
+    ident: tuple[str, str | None]
+    folder: str | None
+    layouts: set[str] = set()
+    others: list[_Entry] = []
+    for e in entries:
+        for i, part in enumerate(e.parts):
+            mp = parse_moodle_part(part)
+            if mp is None or mp.plugintype != "assignsubmission":
+                continue
+            is_file = i == len(e.parts) - 1 and e.kind != "dir"
+            if is_file:
+                rel = mp.rest or part
+                folder = f"{mp.name}_{mp.participant}_{mp.plugintype}_{mp.plugin}"
+                layouts.add("moodle-flat")
+            else:
+                rel = "/".join(((mp.rest,) if mp.rest else ()) + e.parts[i + 1:])
+                folder = part
+                layouts.add("moodle-3.x" if mp.trailing_underscore else "moodle-4.1")
+            ident = (unicodedata.normalize("NFC", mp.name), mp.participant)
+            sub = by_key.get(ident)
+            if sub is None:
+                sub = Submission(key="", name=ident[0], participant=mp.participant, folder=folder)
+                by_key[ident] = sub
+            elif mp.plugin == "file" and sub.folder and "_onlinetext" in sub.folder:
+                sub.folder = folder  # prefer the file plugin's folder for feedback.zip
+            if e.kind != "dir":
+                sub.files.append(StudentFile(rel, e.size, e.read, mp.plugin, "/".join(e.parts),
+                                             e.kind == "link"))
+            break
+        else:
+            others.append(e)
+
+    if by_key:
+        for e in others:
+            if e.kind == "dir":
+                continue
+            warnings.append(f"{'/'.join(e.parts)}: not in a Moodle submission folder: ignored")
+        layout = "moodle" if len(layouts) != 1 else next(iter(layouts))
+        if len(layouts) > 1:
+            layout = "moodle-mixed"
+    else:
+        layout = "plain"
+        for e in others:
+            if e.kind == "dir" and len(e.parts) > 1:
+                continue
+            if e.kind == "dir":
+                ident, folder = (e.parts[0], None), e.parts[0]
+                if ident not in by_key:
+                    by_key[ident] = Submission(key="", name=e.parts[0], participant=None,
+                                               folder=folder)
+                continue
+            if len(e.parts) == 1:
+                stem = PurePosixPath(e.parts[0]).stem or e.parts[0]
+                ident = (stem, None)
+                folder = None
+                rel = e.parts[0]
+            else:
+                ident = (e.parts[0], None)
+                folder = e.parts[0]
+                rel = "/".join(e.parts[1:])
+            sub = by_key.get(ident)
+            if sub is None:
+                sub = Submission(key="", name=ident[0], participant=None, folder=folder)
+                by_key[ident] = sub
+            sub.files.append(StudentFile(rel, e.size, e.read, None, "/".join(e.parts),
+                                         e.kind == "link"))
+
+    subs = sorted(by_key.values(), key=lambda s: (_sort_text(s.name), s.participant or ""))
+    seen: set[str] = set()
+    for s in subs:
+        base = student_key(f"{s.name}_{s.participant}" if s.participant else s.name)
+        key, n = base, 1
+        while key.casefold() in seen:
+            n += 1
+            key = f"{base} ({n})"
+        seen.add(key.casefold())
+        s.key = key
+        s.files.sort(key=lambda f: f.path)
+    return subs, layout

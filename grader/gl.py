@@ -1,0 +1,115 @@
+"""The only module that talks to OpenGL: the context factory, float targets and read-back.
+
+Everything above this module sees numpy arrays; nothing else imports moderngl.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from grader.errors import EnvironmentProblem
+from grader.paths import cache_dir
+
+#: Debian packages that provide headless EGL with Mesa's llvmpipe.
+EGL_PACKAGES = "libegl1 libgl1 libegl-mesa0 libgl1-mesa-dri"
+
+
+def create_context() -> Any:
+    """Create the one headless GL 3.3+ context (EGL, no display), or say which package is missing.
+
+    Mesa's shader cache goes to our own cache folder, so runs neither depend on nor pollute the
+    user's global cache; set MESA_SHADER_CACHE_DISABLE=true to switch it off.
+    """
+    mesa_cache = cache_dir() / "mesa"
+    mesa_cache.mkdir(parents=True, exist_ok=True)
+    os.environ.setdefault("MESA_SHADER_CACHE_DIR", str(mesa_cache))
+    os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+    try:
+        import moderngl
+    except ImportError as exc:  # pragma: no cover - a broken install
+        raise EnvironmentProblem(f"moderngl is not installed ({exc}); run 'make setup'") from exc
+    try:
+        ctx = moderngl.create_context(
+            standalone=True, backend="egl", libgl="libGL.so.1", libegl="libEGL.so.1"
+        )
+    except Exception as exc:
+        raise EnvironmentProblem(
+            f"cannot create a headless OpenGL context through EGL ({exc}); "
+            f"install the Debian packages: apt-get install {EGL_PACKAGES}"
+        ) from exc
+    if ctx.version_code < 330:
+        version = ctx.info.get("GL_VERSION")
+        ctx.release()
+        raise EnvironmentProblem(f"OpenGL 3.3 is needed, the driver offers {version}")
+    return ctx
+
+
+def renderer_info(ctx: Any) -> dict[str, str]:
+    """What rendered the images: part of every report and of every cache key."""
+    info = ctx.info
+    return {
+        "renderer": str(info.get("GL_RENDERER", "?")),
+        "version": str(info.get("GL_VERSION", "?")),
+        "vendor": str(info.get("GL_VENDOR", "?")),
+    }
+
+
+@dataclass
+class Resources:
+    """GL objects owned by one piece of work, released together and explicitly."""
+
+    objects: list[Any] = field(default_factory=list)
+
+    def add(self, obj: Any) -> Any:
+        self.objects.append(obj)
+        return obj
+
+    def release(self) -> None:
+        while self.objects:
+            self.objects.pop().release()
+
+
+@contextmanager
+def scope() -> Iterator[Resources]:
+    """Release everything created inside the block, also on errors."""
+    res = Resources()
+    try:
+        yield res
+    finally:
+        res.release()
+
+
+class FloatTarget:
+    """An RGBA32F colour target with a depth buffer, so NaN and Inf survive to the read-back."""
+
+    def __init__(self, ctx: Any, size: tuple[int, int], *, components: int = 4) -> None:
+        self.ctx = ctx
+        self.size = size
+        self.components = components
+        self.color = ctx.texture(size, components, dtype="f4")
+        self.depth = ctx.depth_renderbuffer(size)
+        self.fbo = ctx.framebuffer(color_attachments=[self.color], depth_attachment=self.depth)
+
+    def use(self, clear: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)) -> None:
+        self.fbo.use()
+        self.ctx.viewport = (0, 0, *self.size)
+        self.fbo.clear(*clear, depth=1.0)
+
+    def read(self) -> np.ndarray:
+        """The image as float32 (H, W, C), top row first, as pictures are stored."""
+        w, h = self.size
+        data = self.fbo.read(components=self.components, dtype="f4")
+        img = np.frombuffer(data, dtype=np.float32).reshape(h, w, self.components)
+        return np.ascontiguousarray(img[::-1])
+
+    def release(self) -> None:
+        self.fbo.release()
+        self.depth.release()
+        self.color.release()
+

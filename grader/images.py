@@ -1,0 +1,32 @@
+"""Image files: linear float renders to 8-bit PNG, contact sheets."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+
+
+def to_png_bytes(img: np.ndarray) -> bytes:
+    """Clamp a linear float image to [0, 1] and encode it as 8-bit PNG; NaN shows as magenta."""
+    from PIL import Image
+
+    rgb = np.asarray(img, dtype=np.float32)[..., :3]
+    bad = ~np.isfinite(rgb).all(axis=-1)
+    out = np.clip(np.nan_to_num(rgb, nan=0.0, posinf=1.0, neginf=0.0), 0.0, 1.0)
+    out[bad] = (1.0, 0.0, 1.0)
+    buf = io.BytesIO()
+    Image.fromarray((out * 255.0 + 0.5).astype(np.uint8), "RGB").save(buf, format="PNG")
+    return buf.getvalue()
+
+
+def contact_sheet(images: list[np.ndarray], *, columns: int = 4, gap: int = 4) -> np.ndarray:
+    """Tile renders of one size into one picture, left to right, top to bottom."""
+    h, w = images[0].shape[:2]
+    rows = -(-len(images) // columns)
+    cols = min(columns, len(images))
+    sheet = np.ones((rows * h + (rows - 1) * gap, cols * w + (cols - 1) * gap, 3), np.float32)
+    for i, img in enumerate(images):
+        r, c = divmod(i, columns)
+        sheet[r * (h + gap) : r * (h + gap) + h, c * (w + gap) : c * (w + gap) + w] = img[..., :3]
+    return sheet

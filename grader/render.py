@@ -1,0 +1,236 @@
+"""Render a fragment shader over a scene's poses into float images.
+
+One ``Renderer`` owns the GL resources of one scene at one size; programs are compiled against
+the scene's fixed vertex shader. Depth maps of the shadow scene depend only on the pose, so they
+are rendered once per pose and shared by every shader graded in the same process.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from grader import geometry, gl
+from grader.scene import Pose, Scene, TextureSpec, UniformValue, pose_uniforms
+from grader.shaders import assemble
+
+TEXTURE_UNITS = {"diffuseMap": 0, "normalMap": 1, "shadowMap": 1}
+ATTRIBUTES = {
+    "in_position": "position", "in_normal": "normal", "in_tangent": "tangent",
+    "in_bitangent": "bitangent", "in_uv": "uv",
+}
+
+
+class ShaderBuildError(Exception):
+    """The student's shader does not compile, link or fit the interface: a result for the report."""
+
+    def __init__(self, log: str, *, stage: str = "compile") -> None:
+        super().__init__(log)
+        self.log = log
+        self.stage = stage
+
+
+@dataclass
+class Program:
+    """A linked GL program plus what the renderer needs to know about it."""
+
+    glprog: Any
+    members: frozenset[str]  # uniform and attribute names the linker kept
+
+    def release(self) -> None:
+        self.glprog.release()
+
+
+def load_texture_image(spec: TextureSpec) -> np.ndarray:
+    """Texture pixels as uint8 (H, W, 3), row 0 at v = 0 (PNG files keep v = 1 at the top)."""
+    if spec.file is not None:
+        from PIL import Image
+
+        with Image.open(spec.file) as im:
+            return np.ascontiguousarray(np.asarray(im.convert("RGB"))[::-1])
+    assert spec.checker is not None
+    n = 16 * spec.cells
+    yy, xx = np.mgrid[0:n, 0:n] // 16
+    a, b = (np.array(c) * 255.0 + 0.5 for c in spec.checker)
+    img = np.where(((xx + yy) % 2 == 0)[..., None], a, b)
+    return img.astype(np.uint8)
+
+
+def build_mesh(params: dict[str, Any]) -> geometry.Mesh:
+    kind = params["kind"]
+    if kind == "cube":
+        return geometry.cube(params["size"])
+    if kind == "box":
+        return geometry.box(params["lo"], params["hi"], texel=params["texel"])
+    return geometry.extrude(
+        geometry.logo_bitmap(params["text"]), cell=params["cell"], depth=params["depth"],
+        origin=params["origin"],
+    )
+
+
+class Renderer:
+    """The scene's geometry and textures on the GPU, and the passes to draw them."""
+
+    def __init__(self, ctx: Any, scene: Scene, *, size: int) -> None:
+        self.ctx = ctx
+        self.scene = scene
+        self.size = size
+        self.res = gl.Resources()
+        self.target = self.res.add(gl.FloatTarget(ctx, (size, size)))
+        self.objects: list[dict[str, Any]] = []
+        self._depth_maps: dict[tuple[str, bool], Any] = {}
+        self._analysis: Program | None = None
+        needed = {ATTRIBUTES[a] for a in ATTRIBUTES if a in scene.vertex_shader}
+        for obj in scene.objects:
+            mesh = build_mesh(obj.mesh)
+            buffers = {k: self.res.add(ctx.buffer(v.astype("f4").tobytes()))
+                       for k, v in mesh.items() if k in needed}
+            textures = {}
+            for name, spec in obj.textures.items():
+                img = load_texture_image(spec)
+                tex = self.res.add(ctx.texture((img.shape[1], img.shape[0]), 3, img.tobytes()))
+                tex.build_mipmaps()
+                tex.filter = (ctx.LINEAR_MIPMAP_LINEAR, ctx.LINEAR)
+                tex.repeat_x = tex.repeat_y = True
+                textures[name] = tex
+            model = geometry.rotation(obj.rotation)
+            self.objects.append({"name": obj.name, "buffers": buffers, "textures": textures,
+                                 "model": model, "count": len(mesh["position"]), "vaos": {}})
+        if "shadow_depth" in scene.passes:
+            self._depth_prog = self.program(
+                (scene.folder / "depth.frag").read_text(), vertex=(scene.folder / "depth.vert").read_text()
+            )
+            assert scene.light is not None
+            n = scene.light.shadow_map_size
+            self._depth_target = self.res.add(gl.FloatTarget(ctx, (n, n), components=1))
+
+    # -- programs ---------------------------------------------------------------------------
+
+    def program(self, fragment: str, *, vertex: str | None = None) -> Program:
+        """Compile and link a fragment shader with the scene's vertex shader."""
+        src = assemble(fragment).source
+        try:
+            prog = self.ctx.program(vertex_shader=vertex or self.scene.vertex_shader,
+                                    fragment_shader=src)
+        except Exception as exc:  # moderngl.Error carries the driver's log
+            raise ShaderBuildError(str(exc)) from None
+        return Program(prog, frozenset(name for name in prog))
+
+    def analysis_program(self) -> Program:
+        """The grader's G-buffer shader of this scene (see scenes/<exercise>/analysis.frag)."""
+        if self._analysis is None:
+            self._analysis = self.res.add(self.program((self.scene.folder / "analysis.frag").read_text()))
+        return self._analysis
+
+    # -- passes -----------------------------------------------------------------------------
+
+    def _vao(self, obj: dict[str, Any], prog: Program) -> Any:
+        key = id(prog.glprog)
+        vao = obj["vaos"].get(key)
+        if vao is None:
+            content = [(buf, "3f" if name != "uv" else "2f", attr)
+                       for attr, name in ATTRIBUTES.items()
+                       if attr in prog.members and (buf := obj["buffers"].get(name)) is not None]
+            vao = self.ctx.vertex_array(prog.glprog, content)
+            obj["vaos"][key] = vao
+        return vao
+
+    def _set(self, prog: Program, name: str, value: UniformValue | np.ndarray) -> None:
+        if name not in prog.members:
+            return  # SPEC §2: a shader that does not declare a uniform is fine
+        member = prog.glprog[name]
+        try:
+            if isinstance(value, np.ndarray):
+                member.write(value.T.astype("f4").tobytes())
+            else:
+                member.value = value
+        except Exception as exc:
+            raise ShaderBuildError(
+                f"uniform '{name}' has a type the grader does not provide ({exc})", stage="interface"
+            ) from None
+
+    def _light_matrices(self, pose: Pose) -> tuple[np.ndarray, np.ndarray]:
+        light = self.scene.light
+        assert light is not None and pose.light_target is not None
+        fov = min(2.0 * light.cone_outer * light.frustum_margin, 170.0)
+        return geometry.light_matrices(pose.light, pose.light_target, fov, light.near, light.x_max_depth)
+
+    def depth_map(self, pose: Pose, *, d3d: bool = False) -> Any:
+        """The shadow map of a pose (R32F, NEAREST, clamp): viewPosLight.z / xMaxDepth."""
+        key = (pose.name, d3d)
+        tex = self._depth_maps.get(key)
+        if tex is not None:
+            return tex
+        assert self.scene.light is not None
+        view, proj = self._light_matrices(pose)
+        t = self._depth_target
+        t.use(clear=(1.0, 1.0, 1.0, 1.0))
+        ctx = self.ctx
+        ctx.enable(ctx.DEPTH_TEST | ctx.CULL_FACE)
+        ctx.cull_face = "front"  # as the lab: the far sides of solids are stored
+        ctx.front_face = "cw" if d3d else "ccw"  # flipping y flips the winding
+        prog = self._depth_prog
+        self._set(prog, "lightView", view)
+        self._set(prog, "lightProj", proj)
+        self._set(prog, "xMaxDepth", self.scene.light.x_max_depth)
+        self._set(prog, "flipY", -1.0 if d3d else 1.0)
+        for obj in self.objects:
+            self._set(prog, "model", obj["model"])
+            self._vao(obj, prog).render()
+        ctx.front_face = "ccw"
+        ctx.cull_face = "back"
+        n = t.size[0]
+        tex = self.res.add(ctx.texture((n, n), 1, t.color.read(), dtype="f4"))
+        tex.filter = (ctx.NEAREST, ctx.NEAREST)
+        tex.repeat_x = tex.repeat_y = False
+        self._depth_maps[key] = tex
+        return tex
+
+    def render(
+        self, prog: Program, pose: Pose, *, overrides: dict[str, UniformValue] | None = None,
+        d3d: bool = False,
+    ) -> np.ndarray:
+        """One float image (H, W, 4), top row first, of ``prog`` at ``pose``."""
+        scene, ctx = self.scene, self.ctx
+        uniforms = pose_uniforms(scene, pose)
+        uniforms.update(overrides or {})
+        shadow_tex = self.depth_map(pose, d3d=d3d) if "shadow_depth" in scene.passes else None
+        view = geometry.look_at(pose.eye, pose.target)
+        proj = geometry.perspective(scene.camera.fov, 1.0, scene.camera.near, scene.camera.far)
+        self.target.use()
+        ctx.enable(ctx.DEPTH_TEST | ctx.CULL_FACE)
+        ctx.cull_face = "back"
+        self._set(prog, "viewProj", proj @ view)
+        for name, value in uniforms.items():
+            self._set(prog, name, value)
+        if shadow_tex is not None:
+            lview, lproj = self._light_matrices(pose)
+            self._set(prog, "lightView", lview)
+            self._set(prog, "lightProj", lproj)
+            shadow_tex.use(location=TEXTURE_UNITS["shadowMap"])
+        for name, unit in TEXTURE_UNITS.items():
+            self._set(prog, name, unit)
+        for obj in self.objects:
+            self._set(prog, "model", obj["model"])
+            for name, tex in obj["textures"].items():
+                tex.use(location=TEXTURE_UNITS[name])
+            self._vao(obj, prog).render()
+        return self.target.read()
+
+    def release_program(self, prog: Program) -> None:
+        """Release a program and the vertex arrays made for it."""
+        for obj in self.objects:
+            vao = obj["vaos"].pop(id(prog.glprog), None)
+            if vao is not None:
+                vao.release()
+        prog.release()
+
+    def release(self) -> None:
+        for obj in self.objects:
+            for vao in obj["vaos"].values():
+                vao.release()
+            obj["vaos"].clear()
+        self._depth_maps.clear()
+        self.res.release()

@@ -1,0 +1,86 @@
+# The normal-mapping exercise (lab 4.1): a brick cube under one point light.
+# Poses: canonical ones are graded and shown; stress ones probe numerical corner cases and each
+# says why it is extreme and which student code it breaks.
+exercise: normal-mapping
+title: Normal mapping on a textured cube
+passes: [main]                 # no depth pass in this scene
+vertex_shader: scene.vert
+outputs: [worldPos, worldNormal, worldTangent, worldBitangent, uv, lightDirTS, viewDirTS]
+
+objects:
+  - name: cube
+    mesh: {kind: cube, size: 2.0}
+    rotation: [0, 0, 0]
+    textures: {diffuseMap: assets/diffuse.png, normalMap: assets/normal.png}
+
+uniforms:                      # every uniform of SPEC §2; poses may override
+  lightColor: [1.0, 1.0, 1.0]
+  kAmbient: 0.15
+  kDiffuse: 0.75
+  kSpecular: 0.7
+  shininess: 16.0
+
+camera: {fov: 38.0, near: 0.1, far: 50.0, target: [0.0, 0.0, 0.0]}
+
+poses:
+  # Chosen by rendering the reference's specular term alone: in every canonical pose the
+  # highlight covers a clear part of a visible face, and it moves between the cameras of a light.
+  cameras:
+    left:        [-1.46, 1.12, 5.08]
+    far-left:    [-3.93, 1.12, 3.53]
+    right:       [1.46, 1.12, 5.08]
+    side-left:   [-5.2, 1.12, 0.92]
+    front-right: [2.8, 1.12, 4.48]
+    far-right:   [4.75, 1.12, 2.32]
+  lights:
+    key:  [2.17, 1.16, 3.76]
+    side: [-3.76, 1.16, 2.17]
+  canonical:
+    - [left, key]
+    - [far-left, key]
+    - [right, key]
+    - [front-right, key]
+    - [side-left, side]
+    - [front-right, side]
+    - [far-right, side]
+    - [right, side]
+  stress:
+    - name: light-grazing
+      camera: [3.2, 2.3, 3.6]
+      light: [6.0, 0.02, 0.0]
+      why: >-
+        The light lies almost in the plane of the top face: n.l is about 0 there, so an ungated
+        Phong term and the sign of dot products decide what shows; pow(dot(r,v), m) without max()
+        gives NaN on the faces the light cannot see.
+    - name: light-behind
+      camera: [3.2, 2.3, 3.6]
+      light: [-3.0, -3.5, -4.0]
+      why: >-
+        The light is behind all three visible faces: only ambient should remain. An ungated
+        Phong highlight may appear (accepted, see GRADING-NOTES); a negative base in pow gives NaN.
+    - name: camera-grazing
+      camera: [5.5, 0.05, 0.3]
+      light: [3.0, 3.5, 4.0]
+      why: >-
+        The camera looks along the top face: v is nearly perpendicular to n, so r.v and n.h are
+        small and unnormalized view vectors show up; the +x face is seen head-on.
+    - name: light-equals-view
+      camera: [3.2, 2.3, 3.6]
+      light: [-3.2, -2.3, -3.6]
+      why: >-
+        l = -v exactly: the half vector v + l is zero, so normalize(v + l) is 0/0 = NaN unless the
+        code guards it.
+    - name: shininess-2
+      camera: [3.2, 2.3, 3.6]
+      light: [3.0, 3.5, 4.0]
+      uniforms: {shininess: 2.0}
+      why: >-
+        A very broad highlight: specular covers whole faces, code that clamps badly or adds the
+        highlight where n.l < 0 shows it.
+    - name: shininess-512
+      camera: [3.2, 2.3, 3.6]
+      light: [3.0, 3.5, 4.0]
+      uniforms: {shininess: 512.0}
+      why: >-
+        A tiny, very bright highlight: pow with a large exponent underflows to 0 and overflows to
+        Inf for bases > 1 (an unnormalized vector).

@@ -1,0 +1,7 @@
+#version 330 core
+in float depth;
+out float stored;
+
+void main() {
+    stored = depth;
+}

@@ -1,0 +1,241 @@
+"""Finding students and files in every Moodle layout, safely."""
+
+from __future__ import annotations
+
+import unicodedata
+import zipfile
+from pathlib import Path
+
+import pytest
+from fake_grader import make_zip, shader
+
+from grader.batch import discover as disc
+from grader.batch.discover import discover, normalize_entry_name, parse_moodle_part
+from grader.errors import GraderError
+
+
+def _subs(path: Path) -> dict[str, disc.Submission]:
+    d, close = discover(path)
+    try:
+        return {s.key: s for s in d.submissions}
+    finally:
+        close()
+
+
+def test_moodle_41_folders_with_subfolders_and_croatian_names(tmp_path: Path) -> None:
+    z = make_zip(tmp_path / "s.zip", {
+        "Ana Kovačević_123456_assignsubmission_file/lab/shaders/normal_mapping.frag": shader("a"),
+        "Ana Kovačević_123456_assignsubmission_file/izvještaj.pdf": b"%PDF",
+        "Đuro Šećerović_200001_assignsubmission_file/a.frag": shader("b"),
+    })
+    d, close = discover(z)
+    close()
+    assert d.layout == "moodle-4.1", d.layout
+    subs = {s.key: s for s in d.submissions}
+    assert set(subs) == {"Ana Kovačević_123456", "Đuro Šećerović_200001"}, set(subs)
+    ana = subs["Ana Kovačević_123456"]
+    assert (ana.name, ana.participant) == ("Ana Kovačević", "123456")
+    assert ana.folder == "Ana Kovačević_123456_assignsubmission_file"
+    assert [f.path for f in ana.files] == ["izvještaj.pdf", "lab/shaders/normal_mapping.frag"]
+
+
+def test_moodle_3x_trailing_underscore(tmp_path: Path) -> None:
+    z = make_zip(tmp_path / "s.zip", {
+        "Marko Žužić_123457_assignsubmission_file_/shader.frag": shader(),
+    })
+    subs = _subs(z)
+    s = subs["Marko Žužić_123457"]
+    assert s.folder == "Marko Žužić_123457_assignsubmission_file_", s.folder
+    assert [f.path for f in s.files] == ["shader.frag"]
+
+
+def test_folders_off_keeps_underscores_of_the_file_name(tmp_path: Path) -> None:
+    z = make_zip(tmp_path / "s.zip", {
+        "Iva Čačić_123458_assignsubmission_file_moj_shader_v2.frag": shader(),
+        "Iva Čačić_123458_assignsubmission_file_slika.png": b"\x89PNG",
+    })
+    d, close = discover(z)
+    close()
+    assert d.layout == "moodle-flat", d.layout
+    s = d.submissions[0]
+    assert s.key == "Iva Čačić_123458"
+    assert [f.path for f in s.files] == ["moj_shader_v2.frag", "slika.png"]
+    assert s.folder == "Iva Čačić_123458_assignsubmission_file"
+
+
+@pytest.mark.parametrize("name", [
+    "Luka Ćorić_123459_assignsubmission_onlinetext/onlinetext.html",
+    "Luka Ćorić_123459_assignsubmission_onlinetext_/onlinetext.html",
+    "Luka Ćorić_123459_assignsubmission_onlinetext_onlinetext.html",
+])
+def test_onlinetext_layouts(tmp_path: Path, name: str) -> None:
+    z = make_zip(tmp_path / "s.zip", {name: b"<p>void main() {}</p>"})
+    s = _subs(z)["Luka Ćorić_123459"]
+    assert [(f.path, f.plugin) for f in s.files] == [("onlinetext.html", "onlinetext")]
+
+
+def test_file_and_onlinetext_of_one_student_are_one_submission(tmp_path: Path) -> None:
+    z = make_zip(tmp_path / "s.zip", {
+        "Ana Babić_1_assignsubmission_onlinetext/onlinetext.html": b"<p>hi</p>",
+        "Ana Babić_1_assignsubmission_file/a.frag": shader(),
+    })
+    subs = _subs(z)
+    assert list(subs) == ["Ana Babić_1"], list(subs)
+    assert subs["Ana Babić_1"].folder == "Ana Babić_1_assignsubmission_file"
+    assert len(subs["Ana Babić_1"].files) == 2
+
+
+def test_mixed_layouts_and_a_wrapping_folder(tmp_path: Path) -> None:
+    z = make_zip(tmp_path / "s.zip", {
+        "download/A A_1_assignsubmission_file/a.frag": shader("1"),
+        "download/B B_2_assignsubmission_file_/b.frag": shader("2"),
+        "download/C C_3_assignsubmission_file_c.frag": shader("3"),
+        "download/__MACOSX/._x": b"junk",
+    })
+    d, close = discover(z)
+    close()
+    assert d.layout == "moodle-mixed", d.layout
+    assert [s.key for s in d.submissions] == ["A A_1", "B B_2", "C C_3"]
+
+
+def test_plain_folder_of_files_and_of_student_folders(tmp_path: Path) -> None:
+    files = tmp_path / "files"
+    files.mkdir()
+    (files / "ana_kovačević.frag").write_bytes(shader())
+    (files / "ivo.glsl").write_bytes(shader())
+    subs = _subs(files)
+    assert sorted(subs) == ["ana_kovačević", "ivo"], sorted(subs)
+    assert subs["ivo"].participant is None
+
+    folders = tmp_path / "folders"
+    (folders / "Petra Šimić" / "src").mkdir(parents=True)
+    (folders / "Petra Šimić" / "src" / "x.frag").write_bytes(shader())
+    (folders / "Tin Ujević").mkdir()
+    subs = _subs(folders)
+    assert sorted(subs) == ["Petra Šimić", "Tin Ujević"], sorted(subs)
+    assert [f.path for f in subs["Petra Šimić"].files] == ["src/x.frag"]
+    assert subs["Tin Ujević"].files == [], "an empty student folder is a student without files"
+
+
+def test_names_are_nfc_and_utf8_without_the_zip_flag(tmp_path: Path) -> None:
+    nfd = unicodedata.normalize("NFD", "Šime Čović")
+    z = make_zip(tmp_path / "s.zip", {f"{nfd}_77_assignsubmission_file/a.frag": shader()},
+                 utf8_flag=False)
+    subs = _subs(z)
+    assert list(subs) == ["Šime Čović_77"], [ascii(k) for k in subs]
+
+
+def test_parse_moodle_part_like_moodles_importer() -> None:
+    mp = parse_moodle_part("Ana Kovačević_123456_assignsubmission_file")
+    assert mp is not None and (mp.name, mp.participant, mp.plugin, mp.rest) == (
+        "Ana Kovačević", "123456", "file", "")
+    mp = parse_moodle_part("Ana_K_123_assignsubmission_file_x_y.frag")  # not Moodle-made
+    assert mp is not None and (mp.name, mp.participant, mp.rest) == ("Ana_K", "123", "x_y.frag")
+    assert parse_moodle_part("Ana Kovačević") is None
+    assert parse_moodle_part("Ana_abc_assignsubmission_file") is None
+
+
+@pytest.mark.parametrize(("raw", "parts"), [
+    ("../../etc/evil.frag", ("etc", "evil.frag")),
+    ("/abs/path.frag", ("abs", "path.frag")),
+    ("C:\\Users\\x\\a.frag", ("Users", "x", "a.frag")),
+    ("a/./b/../c.frag", ("a", "b", "c.frag")),
+])
+def test_normalize_entry_name_never_escapes(raw: str, parts: tuple[str, ...]) -> None:
+    assert normalize_entry_name(raw) == parts
+
+
+def test_hostile_entries_are_read_not_extracted(tmp_path: Path) -> None:
+    z = make_zip(tmp_path / "s.zip", {
+        "../../escaped.frag": shader(),
+        "/etc/abs.frag": shader(),
+        "Ana A_1_assignsubmission_file/../../../zip-slip.frag": shader(),
+    }, symlinks={"Ana A_1_assignsubmission_file/link.frag": "/etc/passwd"})
+    before = sorted(p.name for p in tmp_path.parent.iterdir())
+    d, close = discover(z)
+    close()
+    after = sorted(p.name for p in tmp_path.parent.iterdir())
+    assert before == after, "discovery wrote files"
+    assert any("symbolic link" in w for w in d.warnings), d.warnings
+    assert any("unsafe path" in w for w in d.warnings), d.warnings
+    links = [f for s in d.submissions for f in s.files if f.path == "link.frag"]
+    assert [f.link for f in links] == [True], links  # listed for the report, never read
+    with pytest.raises(OSError):
+        links[0].read(10)
+
+
+def test_a_student_with_only_a_link_or_an_empty_folder_still_exists(tmp_path: Path) -> None:
+    path = tmp_path / "s.zip"
+    make_zip(path, {"A A_1_assignsubmission_file/a.frag": shader()},
+             symlinks={"L L_2_assignsubmission_file/x.frag": "/etc/passwd"})
+    with zipfile.ZipFile(path, "a") as zf:
+        zf.writestr(zipfile.ZipInfo("E E_3_assignsubmission_file/"), b"")
+    from grader.batch.pick import pick_shader
+
+    subs = _subs(path)
+    assert sorted(subs) == ["A A_1", "E E_3", "L L_2"], sorted(subs)
+    assert pick_shader(subs["L L_2"], "normal-mapping").reason == (
+        "no usable shader in the submission: x.frag is a symbolic link (not followed)")
+    assert pick_shader(subs["E E_3"], "normal-mapping").reason == "the submission has no files"
+
+
+def test_zip_bomb_is_bounded(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    path = tmp_path / "bomb.zip"
+    with zipfile.ZipFile(path, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+        zf.writestr("Bo Mb_1_assignsubmission_file/shader.frag", b"\0" * (64 * 1024 * 1024))
+        for i in range(30):
+            zf.writestr(f"Ma Ny_{i + 2}_assignsubmission_file/a.frag", b"A" * 200_000)
+    assert path.stat().st_size < 2 * 1024 * 1024, path.stat().st_size
+    d, close = discover(path)
+    try:
+        bomb = next(s for s in d.submissions if s.key == "Bo Mb_1").files[0]
+        data = bomb.read(1000)
+        assert len(data) == 1000, len(data)
+        # The total read budget stops a flood of big entries.
+        monkeypatch.setattr(disc, "MAX_TOTAL_READ", 1_000_000)
+    finally:
+        close()
+    d, close = discover(path)
+    try:
+        from grader.batch.pick import pick_shader
+
+        picks = [pick_shader(s, "normal-mapping") for s in d.submissions]
+        assert picks[0].source is None and "larger than" in picks[0].reason, picks[0].reason
+        limited = [p for p in picks if "read limit" in p.reason]
+        assert len(limited) >= 20, [p.reason for p in picks]
+    finally:
+        close()
+
+
+def test_too_many_entries_are_cut(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(disc, "MAX_ENTRIES", 5)
+    z = make_zip(tmp_path / "s.zip", {f"S S_{i}_assignsubmission_file/a.frag": b"x"
+                                      for i in range(1, 11)})
+    d, close = discover(z)
+    close()
+    assert len(d.submissions) == 5, len(d.submissions)
+    assert any("10 entries" in w for w in d.warnings), d.warnings
+
+
+def test_folder_symlinks_are_not_followed(tmp_path: Path) -> None:
+    root = tmp_path / "in"
+    (root / "Ana").mkdir(parents=True)
+    secret = tmp_path / "secret.frag"
+    secret.write_bytes(b"void main(){} // secret")
+    (root / "Ana" / "x.frag").symlink_to(secret)
+    d, close = discover(root)
+    close()
+    files = [f for s in d.submissions for f in s.files]
+    assert [(f.path, f.link) for f in files] == [("x.frag", True)], files
+    with pytest.raises(OSError):
+        files[0].read(100)
+    assert any("symbolic link" in w for w in d.warnings), d.warnings
+
+
+def test_not_a_zip_or_missing(tmp_path: Path) -> None:
+    bad = tmp_path / "x.txt"
+    bad.write_text("hello")
+    with pytest.raises(GraderError, match="not a folder or a zip"):
+        discover(bad)
+    with pytest.raises(GraderError, match="no such file"):
+        discover(tmp_path / "missing.zip")

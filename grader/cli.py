@@ -1,5 +1,129 @@
-"""Command line (placeholder until the render command lands)."""
+"""The command line: parse, call the core (grader.api), pick a writer, map exit codes.
+
+Only this module imports click. Our own failures end in one line and exit status 2 (or 1 for a
+student's file that cannot even be rendered); ``--traceback`` shows the rest.
+"""
+
+from __future__ import annotations
+
+import sys
+import traceback
+from pathlib import Path
+from typing import Any
+
+import click
+
+from grader import __version__, api
+from grader.errors import ExitStatus, GraderError
+from grader.paths import EXERCISES
+
+EXERCISE = click.Choice(EXERCISES)
 
 
-def main() -> None:
-    raise SystemExit("not yet")
+class _Group(click.Group):
+    """Usage errors exit 2 (click's default too) and print one line."""
+
+
+@click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="shader-grader")
+@click.option(
+    "--traceback", "show_traceback", is_flag=True, help="Show the full traceback of our own errors."
+)
+@click.pass_context
+def main(ctx: click.Context, show_traceback: bool) -> None:
+    """Grade the shaders of FER Virtual Environments Lab 1 (normal and shadow mapping)."""
+    ctx.obj = {"traceback": show_traceback}
+
+
+def _fail(ctx: click.Context, exc: BaseException) -> None:
+    """The one error boundary: a line on stderr and an exit status."""
+    if ctx.obj and ctx.obj.get("traceback"):
+        traceback.print_exception(exc)
+    status = exc.exit_status if isinstance(exc, GraderError) else ExitStatus.USAGE
+    text = (
+        str(exc) if isinstance(exc, GraderError) else f"internal error: {type(exc).__name__}: {exc}"
+    )
+    if not isinstance(exc, GraderError) and not (ctx.obj and ctx.obj.get("traceback")):
+        text += " (run with --traceback for details)"
+    click.echo(f"shader-grader: {text}", err=True)
+    ctx.exit(int(status))
+
+
+_RENDER = api.defaults(api.render)
+
+
+@main.command()
+@click.argument("file", type=click.Path(path_type=Path))
+@click.option("--exercise", type=EXERCISE, help="Exercise id; guessed from the file when omitted.")
+@click.option(
+    "--out",
+    type=click.Path(path_type=Path, file_okay=False),
+    required=True,
+    help="Folder for the PNGs.",
+)
+@click.option(
+    "--size",
+    type=click.IntRange(16, 4096),
+    default=_RENDER["size"],
+    show_default=True,
+    help="Image width and height in pixels.",
+)
+@click.option(
+    "--poses",
+    type=click.Choice(api.POSE_SETS),
+    default=_RENDER["poses"],
+    show_default=True,
+    help="Which pose set to render.",
+)
+@click.option("--language", type=click.Choice(["glsl", "hlsl"]), help="Override detection.")
+@click.option("--entry", help="HLSL entry point (default: from the technique, else main/PS).")
+@click.pass_context
+def render(
+    ctx: click.Context,
+    file: Path,
+    exercise: str | None,
+    out: Path,
+    size: int,
+    poses: str,
+    language: str | None,
+    entry: str | None,
+) -> None:
+    """Render FILE at every pose: one PNG per pose plus a contact sheet (for the report)."""
+    try:
+        result = api.render(
+            path=file,
+            out=out,
+            exercise=exercise,
+            size=size,
+            poses=poses,
+            language=language,
+            entry=entry,
+        )
+    except Exception as exc:
+        _fail(ctx, exc)
+        return
+    for f in result.files:
+        click.echo(f"wrote {f}")
+    click.echo(
+        f"wrote {result.sheet} (all {len(result.files)} poses of {result.exercise}, "
+        f"{result.seconds:.2f} s)"
+    )
+
+
+def run(argv: list[str] | None = None) -> int:
+    """Run the CLI in-process and return its exit status (for tests)."""
+    try:
+        main.main(args=argv, prog_name="shader-grader", standalone_mode=False)
+    except click.exceptions.Exit as exc:
+        return int(exc.exit_code)
+    except click.ClickException as exc:
+        exc.show()
+        return int(ExitStatus.USAGE)
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
+
+
+_ = Any

@@ -33,7 +33,9 @@ class Node:
 
     def __init__(self, data: Any, file: Path | str, key: str = "") -> None:
         if not isinstance(data, dict):
-            raise ConfigError(f"{file}: {key or 'top level'}: expected a mapping, got {_show(data)}")
+            raise ConfigError(
+                f"{file}: {key or 'top level'}: expected a mapping, got {_show(data)}"
+            )
         self.data: dict[str, Any] = data
         self.file = file
         self.key = key
@@ -51,12 +53,17 @@ class Node:
     def raw(self, name: str, default: Any = _MISSING) -> Any:
         if name not in self.data:
             if default is _MISSING:
-                raise self.error(name, "missing")
+                import difflib
+
+                near = difflib.get_close_matches(
+                    name, [k for k in self.data if isinstance(k, str)], 1
+                )
+                raise self.error(name, "missing" + (f" (is {near[0]!r} a typo?)" if near else ""))
             return default
         self.used.add(name)
         return self.data[name]
 
-    def str(self, name: str, default: Any = _MISSING) -> Any:
+    def text(self, name: str, default: Any = _MISSING) -> Any:
         value = self.raw(name, default)
         if value is not default and not isinstance(value, str):
             raise self.error(name, f"expected text, got {_show(value)}")
@@ -68,13 +75,17 @@ class Node:
         value = self.raw(name, default)
         if value is default:
             return value
-        if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, int | float)
+            or not math.isfinite(value)
+        ):
             raise self.error(name, f"expected a number, got {_show(value)}")
         if not lo <= value <= hi:
             raise self.error(name, f"{value} is outside [{lo}, {hi}]")
         return float(value)
 
-    def int(self, name: str, default: Any = _MISSING, *, lo: int = 0, hi: int = 1 << 30) -> Any:
+    def whole(self, name: str, default: Any = _MISSING, *, lo: int = 0, hi: int = 1 << 30) -> Any:
         value = self.raw(name, default)
         if value is default:
             return value
@@ -84,7 +95,7 @@ class Node:
             raise self.error(name, f"{value} is outside [{lo}, {hi}]")
         return value
 
-    def bool(self, name: str, default: Any = _MISSING) -> Any:
+    def flag(self, name: str, default: Any = _MISSING) -> Any:
         value = self.raw(name, default)
         if value is not default and not isinstance(value, bool):
             raise self.error(name, f"expected true or false, got {_show(value)}")
@@ -97,7 +108,7 @@ class Node:
         return as_vec(value, n, self.file, self.where(name))
 
     def choice(self, name: str, options: tuple[str, ...], default: Any = _MISSING) -> Any:
-        value = self.str(name, default)
+        value = self.text(name, default)
         if value is not default and value not in options:
             raise self.error(name, f"expected one of {', '.join(options)}, got {value!r}")
         return value
@@ -119,7 +130,9 @@ class Node:
     def done(self) -> None:
         unknown = sorted(set(self.data) - self.used)
         if unknown:
-            raise self.error(unknown[0], f"unknown key (known here: {', '.join(sorted(self.used))})")
+            raise self.error(
+                unknown[0], f"unknown key (known here: {', '.join(sorted(self.used))})"
+            )
 
 
 def as_vec(value: Any, n: int, file: Path | str, where: str) -> tuple[float, ...]:

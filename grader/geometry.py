@@ -23,8 +23,11 @@ _CORNERS = np.array([(0, 0), (1, 0), (1, 1), (0, 0), (1, 1), (0, 1)], np.float32
 
 
 def _face(
-    center: np.ndarray, frame: tuple[tuple[int, int, int], ...], extent: tuple[float, float],
-    uv_scale: tuple[float, float], uv_offset: tuple[float, float] = (0.0, 0.0),
+    center: np.ndarray,
+    frame: tuple[tuple[int, int, int], ...],
+    extent: tuple[float, float],
+    uv_scale: tuple[float, float],
+    uv_offset: tuple[float, float] = (0.0, 0.0),
 ) -> Mesh:
     n, t, b = (np.array(v, np.float32) for v in frame)
     s = _CORNERS * 2.0 - 1.0
@@ -56,7 +59,10 @@ def cube(size: float = 2.0) -> Mesh:
 
 
 def box(
-    lo: tuple[float, float, float], hi: tuple[float, float, float], *, texel: float = 1.0,
+    lo: tuple[float, float, float],
+    hi: tuple[float, float, float],
+    *,
+    texel: float = 1.0,
     skip: tuple[str, ...] = (),
 ) -> Mesh:
     """An axis-aligned solid box; uv in world units / texel, so textures keep their scale."""
@@ -95,7 +101,11 @@ def logo_bitmap(text: str = "FER") -> np.ndarray:
 
 
 def extrude(
-    bitmap: np.ndarray, *, cell: float, depth: float, origin: tuple[float, float, float],
+    bitmap: np.ndarray,
+    *,
+    cell: float,
+    depth: float,
+    origin: tuple[float, float, float],
     texel: float = 1.0,
 ) -> Mesh:
     """A closed solid from a bitmap: a cell's side face exists only where its neighbour is empty.
@@ -118,8 +128,12 @@ def extrude(
 
             skip = tuple(
                 name
-                for name, (rr, cc) in {"+x": (r, c + 1), "-x": (r, c - 1),
-                                       "+y": (r - 1, c), "-y": (r + 1, c)}.items()
+                for name, (rr, cc) in {
+                    "+x": (r, c + 1),
+                    "-x": (r, c - 1),
+                    "+y": (r - 1, c),
+                    "-y": (r + 1, c),
+                }.items()
                 if not empty(rr, cc)
             )
             faces.append(box(lo, hi, texel=texel, skip=skip))
@@ -134,7 +148,9 @@ def normalize(v: np.ndarray) -> np.ndarray:
     return v / n if n > 0 else v
 
 
-def look_at(eye: tuple[float, ...], target: tuple[float, ...], up: tuple[float, ...] = (0, 1, 0)) -> np.ndarray:
+def look_at(
+    eye: tuple[float, ...], target: tuple[float, ...], up: tuple[float, ...] = (0, 1, 0)
+) -> np.ndarray:
     """A right-handed view matrix: the camera looks down -z."""
     e, t, u = (np.array(v, np.float64) for v in (eye, target, up))
     f = normalize(t - e)

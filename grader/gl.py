@@ -20,6 +20,14 @@ from grader.paths import cache_dir
 EGL_PACKAGES = "libegl1 libgl1 libegl-mesa0 libgl1-mesa-dri"
 
 
+_created = False
+
+
+def context_created() -> bool:
+    """Whether this process ever made a GL context (then forking it is unsafe)."""
+    return _created
+
+
 def create_context() -> Any:
     """Create the one headless GL 3.3+ context (EGL, no display), or say which package is missing.
 
@@ -35,14 +43,16 @@ def create_context() -> Any:
     except ImportError as exc:  # pragma: no cover - a broken install
         raise EnvironmentProblem(f"moderngl is not installed ({exc}); run 'make setup'") from exc
     try:
-        ctx = moderngl.create_context(
-            standalone=True, backend="egl", libgl="libGL.so.1", libegl="libEGL.so.1"
-        )
+        # the .so.1 names: the unversioned ones come only with the -dev packages
+        egl: dict[str, Any] = {"backend": "egl", "libgl": "libGL.so.1", "libegl": "libEGL.so.1"}
+        ctx = moderngl.create_context(standalone=True, **egl)
     except Exception as exc:
         raise EnvironmentProblem(
             f"cannot create a headless OpenGL context through EGL ({exc}); "
             f"install the Debian packages: apt-get install {EGL_PACKAGES}"
         ) from exc
+    global _created
+    _created = True
     if ctx.version_code < 330:
         version = ctx.info.get("GL_VERSION")
         ctx.release()
@@ -109,7 +119,9 @@ class FloatTarget:
         return np.ascontiguousarray(img[::-1])
 
     def release(self) -> None:
+        # Unbind first: moderngl re-binds the current framebuffer after creating the next one,
+        # and a deleted binding raises GL_INVALID_OPERATION there.
+        self.ctx.detect_framebuffer(0).use()
         self.fbo.release()
         self.depth.release()
         self.color.release()
-

@@ -18,8 +18,11 @@ from grader.shaders import assemble
 
 TEXTURE_UNITS = {"diffuseMap": 0, "normalMap": 1, "shadowMap": 1}
 ATTRIBUTES = {
-    "in_position": "position", "in_normal": "normal", "in_tangent": "tangent",
-    "in_bitangent": "bitangent", "in_uv": "uv",
+    "in_position": "position",
+    "in_normal": "normal",
+    "in_tangent": "tangent",
+    "in_bitangent": "bitangent",
+    "in_uv": "uv",
 }
 
 
@@ -65,7 +68,9 @@ def build_mesh(params: dict[str, Any]) -> geometry.Mesh:
     if kind == "box":
         return geometry.box(params["lo"], params["hi"], texel=params["texel"])
     return geometry.extrude(
-        geometry.logo_bitmap(params["text"]), cell=params["cell"], depth=params["depth"],
+        geometry.logo_bitmap(params["text"]),
+        cell=params["cell"],
+        depth=params["depth"],
         origin=params["origin"],
     )
 
@@ -85,8 +90,11 @@ class Renderer:
         needed = {ATTRIBUTES[a] for a in ATTRIBUTES if a in scene.vertex_shader}
         for obj in scene.objects:
             mesh = build_mesh(obj.mesh)
-            buffers = {k: self.res.add(ctx.buffer(v.astype("f4").tobytes()))
-                       for k, v in mesh.items() if k in needed}
+            buffers = {
+                k: self.res.add(ctx.buffer(v.astype("f4").tobytes()))
+                for k, v in mesh.items()
+                if k in needed
+            }
             textures = {}
             for name, spec in obj.textures.items():
                 img = load_texture_image(spec)
@@ -96,11 +104,20 @@ class Renderer:
                 tex.repeat_x = tex.repeat_y = True
                 textures[name] = tex
             model = geometry.rotation(obj.rotation)
-            self.objects.append({"name": obj.name, "buffers": buffers, "textures": textures,
-                                 "model": model, "count": len(mesh["position"]), "vaos": {}})
+            self.objects.append(
+                {
+                    "name": obj.name,
+                    "buffers": buffers,
+                    "textures": textures,
+                    "model": model,
+                    "count": len(mesh["position"]),
+                    "vaos": {},
+                }
+            )
         if "shadow_depth" in scene.passes:
             self._depth_prog = self.program(
-                (scene.folder / "depth.frag").read_text(), vertex=(scene.folder / "depth.vert").read_text()
+                (scene.folder / "depth.frag").read_text(),
+                vertex=(scene.folder / "depth.vert").read_text(),
             )
             assert scene.light is not None
             n = scene.light.shadow_map_size
@@ -112,8 +129,9 @@ class Renderer:
         """Compile and link a fragment shader with the scene's vertex shader."""
         src = assemble(fragment).source
         try:
-            prog = self.ctx.program(vertex_shader=vertex or self.scene.vertex_shader,
-                                    fragment_shader=src)
+            prog = self.ctx.program(
+                vertex_shader=vertex or self.scene.vertex_shader, fragment_shader=src
+            )
         except Exception as exc:  # moderngl.Error carries the driver's log
             raise ShaderBuildError(str(exc)) from None
         return Program(prog, frozenset(name for name in prog))
@@ -121,7 +139,9 @@ class Renderer:
     def analysis_program(self) -> Program:
         """The grader's G-buffer shader of this scene (see scenes/<exercise>/analysis.frag)."""
         if self._analysis is None:
-            self._analysis = self.res.add(self.program((self.scene.folder / "analysis.frag").read_text()))
+            self._analysis = self.res.add(
+                self.program((self.scene.folder / "analysis.frag").read_text())
+            )
         return self._analysis
 
     # -- passes -----------------------------------------------------------------------------
@@ -130,9 +150,11 @@ class Renderer:
         key = id(prog.glprog)
         vao = obj["vaos"].get(key)
         if vao is None:
-            content = [(buf, "3f" if name != "uv" else "2f", attr)
-                       for attr, name in ATTRIBUTES.items()
-                       if attr in prog.members and (buf := obj["buffers"].get(name)) is not None]
+            content = [
+                (buf, "3f" if name != "uv" else "2f", attr)
+                for attr, name in ATTRIBUTES.items()
+                if attr in prog.members and (buf := obj["buffers"].get(name)) is not None
+            ]
             vao = self.ctx.vertex_array(prog.glprog, content)
             obj["vaos"][key] = vao
         return vao
@@ -148,14 +170,17 @@ class Renderer:
                 member.value = value
         except Exception as exc:
             raise ShaderBuildError(
-                f"uniform '{name}' has a type the grader does not provide ({exc})", stage="interface"
+                f"uniform '{name}' has a type the grader does not provide ({exc})",
+                stage="interface",
             ) from None
 
     def _light_matrices(self, pose: Pose) -> tuple[np.ndarray, np.ndarray]:
         light = self.scene.light
         assert light is not None and pose.light_target is not None
         fov = min(2.0 * light.cone_outer * light.frustum_margin, 170.0)
-        return geometry.light_matrices(pose.light, pose.light_target, fov, light.near, light.x_max_depth)
+        return geometry.light_matrices(
+            pose.light, pose.light_target, fov, light.near, light.x_max_depth
+        )
 
     def depth_map(self, pose: Pose, *, d3d: bool = False) -> Any:
         """The shadow map of a pose (R32F, NEAREST, clamp): viewPosLight.z / xMaxDepth."""
@@ -189,7 +214,11 @@ class Renderer:
         return tex
 
     def render(
-        self, prog: Program, pose: Pose, *, overrides: dict[str, UniformValue] | None = None,
+        self,
+        prog: Program,
+        pose: Pose,
+        *,
+        overrides: dict[str, UniformValue] | None = None,
         d3d: bool = False,
     ) -> np.ndarray:
         """One float image (H, W, 4), top row first, of ``prog`` at ``pose``."""

@@ -118,7 +118,7 @@ def _texture(value: Any, node: Node, key: str, folder: Path) -> TextureSpec:
     if not isinstance(colors, list) or len(colors) != 2:
         raise sub.error("checker", "expected two colours")
     pair = tuple(as_vec(c, 3, sub.file, sub.where("checker")) for c in colors)
-    spec = TextureSpec(checker=(pair[0], pair[1]), cells=sub.int("cells", 1, lo=1, hi=64))  # type: ignore[arg-type]
+    spec = TextureSpec(checker=(pair[0], pair[1]), cells=sub.whole("cells", 1, lo=1, hi=64))  # type: ignore[arg-type]
     sub.done()
     return spec
 
@@ -135,7 +135,7 @@ def _object(node: Node, folder: Path) -> ObjectSpec:
         if any(a >= b for a, b in zip(params["lo"], params["hi"], strict=True)):
             raise mesh.error("hi", "must exceed lo on every axis")
     else:
-        params["text"] = mesh.str("text")
+        params["text"] = mesh.text("text")
         params["cell"] = mesh.num("cell", lo=1e-3)
         params["depth"] = mesh.num("depth", lo=1e-3)
         params["origin"] = mesh.vec("origin")
@@ -143,7 +143,7 @@ def _object(node: Node, folder: Path) -> ObjectSpec:
     tex = node.node("textures")
     textures = {k: _texture(tex.raw(k), tex, k, folder) for k in list(tex.data)}
     spec = ObjectSpec(
-        name=node.str("name"),
+        name=node.text("name"),
         mesh=params,
         rotation=node.vec("rotation", 3, (0.0, 0.0, 0.0)),
         textures=textures,
@@ -180,10 +180,16 @@ def _poses(node: Node, exercise: str) -> tuple[Pose, ...]:
         pairs = []
         for i, pair in enumerate(node.raw("canonical")):
             where = f"{node.where('canonical')}[{i}]"
-            if not (isinstance(pair, list) and len(pair) == 2 and pair[0] in cams.data
-                    and pair[1] in lights.data):
-                raise ConfigError(f"{node.file}: {where}: expected [camera, light] names "
-                                  f"from poses.cameras and poses.lights, got {pair!r}")
+            if not (
+                isinstance(pair, list)
+                and len(pair) == 2
+                and pair[0] in cams.data
+                and pair[1] in lights.data
+            ):
+                raise ConfigError(
+                    f"{node.file}: {where}: expected [camera, light] names "
+                    f"from poses.cameras and poses.lights, got {pair!r}"
+                )
             pairs.append((pair[0], pair[1]))
     for cname, lname in pairs:
         lpos, ltarget = light(lights.raw(lname), lights.where(lname))
@@ -194,7 +200,7 @@ def _poses(node: Node, exercise: str) -> tuple[Pose, ...]:
         lpos, ltarget = light(sub.raw("light"), sub.where("light"))
         uniforms = _uniforms(sub.node("uniforms")) if sub.has("uniforms") else {}
         out.append(
-            Pose(sub.str("name"), "stress", eye, target, lpos, ltarget, uniforms, sub.str("why"))
+            Pose(sub.text("name"), "stress", eye, target, lpos, ltarget, uniforms, sub.text("why"))
         )
         sub.done()
     node.done()
@@ -215,61 +221,63 @@ def _digest(folder: Path) -> str:
 
 
 @cache
-def load_scene(exercise: str) -> Scene:
+def load_scene(exercise: str, *, root: Path | None = None) -> Scene:
     """Load and validate a scene; cached, since scenes are immutable data."""
-    folder = paths.SCENES / exercise
+    folder = (root or paths.SCENES) / exercise
     file = folder / "scene.yaml"
-    root = Node(load_yaml(file), file)
-    if root.str("exercise") != exercise:
-        raise root.error("exercise", f"expected {exercise!r} (the folder's name)")
-    passes = tuple(root.raw("passes"))
+    doc = Node(load_yaml(file), file)
+    if doc.text("exercise") != exercise:
+        raise doc.error("exercise", f"expected {exercise!r} (the folder's name)")
+    passes = tuple(doc.raw("passes"))
     for p in passes:
         if p not in PASSES:
-            raise root.error("passes", f"unknown pass {p!r} (known: {', '.join(PASSES)})")
-    vs_name = root.str("vertex_shader")
+            raise doc.error("passes", f"unknown pass {p!r} (known: {', '.join(PASSES)})")
+    vs_name = doc.text("vertex_shader")
     try:
         vertex_shader = (folder / vs_name).read_text(encoding="utf-8")
     except OSError as exc:
-        raise root.error("vertex_shader", f"cannot read {vs_name}") from exc
-    outputs = tuple(root.raw("outputs"))
-    objects = tuple(_object(n, folder) for n in root.nodes("objects"))
-    cam = root.node("camera")
+        raise doc.error("vertex_shader", f"cannot read {vs_name}") from exc
+    outputs = tuple(doc.raw("outputs"))
+    objects = tuple(_object(n, folder) for n in doc.nodes("objects"))
+    cam = doc.node("camera")
     camera = Camera(
-        fov=cam.num("fov", lo=1, hi=170), near=cam.num("near", lo=1e-4), far=cam.num("far", lo=1e-3),
+        fov=cam.num("fov", lo=1, hi=170),
+        near=cam.num("near", lo=1e-4),
+        far=cam.num("far", lo=1e-3),
         target=cam.vec("target", 3, (0.0, 0.0, 0.0)),
     )
     cam.done()
     light = None
-    if root.has("light"):
-        ln = root.node("light")
+    if doc.has("light"):
+        ln = doc.node("light")
         light = SpotLight(
             cone_outer=ln.num("cone_outer", lo=1, hi=80),
             cone_inner=ln.num("cone_inner", lo=0, hi=80),
             x_max_depth=ln.num("x_max_depth", lo=1e-3),
             near=ln.num("near", lo=1e-4),
             frustum_margin=ln.num("frustum_margin", 1.1, lo=1.0, hi=2.0),
-            shadow_map_size=ln.int("shadow_map_size", 1024, lo=16, hi=8192),
+            shadow_map_size=ln.whole("shadow_map_size", 1024, lo=16, hi=8192),
         )
         ln.done()
         if light.cone_inner >= light.cone_outer:
             raise ln.error("cone_inner", "must be smaller than cone_outer")
     if ("shadow_depth" in passes) != (light is not None):
-        raise root.error("passes", "a shadow_depth pass needs a light section, and only then")
+        raise doc.error("passes", "a shadow_depth pass needs a light section, and only then")
     scene = Scene(
         exercise=exercise,
-        title=root.str("title"),
+        title=doc.text("title"),
         folder=folder,
         passes=passes,
         vertex_shader=vertex_shader,
         outputs=outputs,
         objects=objects,
-        uniforms=_uniforms(root.node("uniforms")),
+        uniforms=_uniforms(doc.node("uniforms")),
         camera=camera,
         light=light,
-        poses=_poses(root.node("poses"), exercise),
+        poses=_poses(doc.node("poses"), exercise),
         digest=_digest(folder),
     )
-    root.done()
+    doc.done()
     return scene
 
 

@@ -10,7 +10,9 @@ import re
 from dataclasses import dataclass
 
 VERSION_RE = re.compile(r"^[ \t]*#[ \t]*version[ \t]+(\d+)(?:[ \t]+(\w+))?[ \t]*$", re.M)
-_OUT_RE = re.compile(r"(?:layout\s*\([^)]*\)\s*)?\bout\s+(?:(?:highp|mediump|lowp)\s+)?(vec4|vec3)\s+(\w+)\s*;")
+_OUT_RE = re.compile(
+    r"(?:layout\s*\([^)]*\)\s*)?\bout\s+(?:(?:highp|mediump|lowp)\s+)?(vec4|vec3)\s+(\w+)\s*;"
+)
 _COMMENTS_RE = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
 SUPPORTED_VERSIONS = (330, 400, 410, 420, 430, 440, 450)
 
@@ -67,3 +69,99 @@ def assemble(text: str) -> Assembled:
     body = lines[version_line:]
     out = [*head, *preamble, f"#line {version_line + 1}", *body]
     return Assembled("\n".join(out), version, len(preamble) + 1)
+
+
+# --- compile errors in the student's terms ---------------------------------------------------
+
+_MESA_MSG = re.compile(r"^\s*(\d+):(\d+)\((\d+)\):\s*(error|warning)\s*:\s*(.*)$", re.M)
+_HLSL_ISMS = re.compile(
+    r"\b(float[234](x[234])?|half[234]?|tex2D\w*|sampler_state|technique|SV_Target|"
+    r"saturate|lerp|mul|frac|ddx|ddy|cbuffer|Texture2D|SamplerState)\b"
+)
+_HLSL_HINTS = {
+    "float2": "vec2",
+    "float3": "vec3",
+    "float4": "vec4",
+    "float4x4": "mat4",
+    "float3x3": "mat3",
+    "tex2D": "texture",
+    "saturate": "clamp(x, 0.0, 1.0)",
+    "lerp": "mix",
+    "mul": "the * operator",
+    "frac": "fract",
+}
+
+
+@dataclass(frozen=True)
+class Message:
+    """One compiler message at a line of the student's own file."""
+
+    line: int | None
+    text: str
+    severity: str = "error"
+    source_line: str = ""
+
+    def as_dict(self) -> dict[str, object]:
+        return {
+            "line": self.line,
+            "message": self.text,
+            "severity": self.severity,
+            "source": self.source_line,
+        }
+
+
+class CompileFailure(Exception):
+    """The submission does not compile or link: status compile_error with these messages."""
+
+    def __init__(self, messages: list[Message], hint: str = "") -> None:
+        super().__init__("\n".join(m.text for m in messages))
+        self.messages = messages
+        self.hint = hint
+
+
+def parse_driver_log(log: str, student_text: str) -> list[Message]:
+    """Mesa's ``0:LINE(COL): error: ...`` lines, with the student's line quoted."""
+    lines = student_text.split("\n")
+    out: list[Message] = []
+    for m in _MESA_MSG.finditer(log):
+        line = int(m.group(2))
+        src = lines[line - 1].strip() if 0 < line <= len(lines) else ""
+        out.append(
+            Message(
+                line if src or line <= len(lines) else None, m.group(5).strip(), m.group(4), src
+            )
+        )
+    if not out:
+        text = " ".join(
+            s.strip()
+            for s in log.splitlines()
+            if s.strip() and not s.startswith(("GLSL Compiler failed", "fragment_shader", "====="))
+        )
+        out.append(Message(None, text or "the shader did not compile or link"))
+    return out
+
+
+def compile_hint(text: str, messages: list[Message], *, known_names: frozenset[str]) -> str:
+    """A hint for the two common causes: HLSL syntax in a GLSL file, or names we do not provide."""
+    code = strip_comments(text)
+    isms = sorted({m.group(1) for m in _HLSL_ISMS.finditer(code)})
+    if isms:
+        swaps = ", ".join(f"{w} -> {_HLSL_HINTS[w]}" for w in isms if w in _HLSL_HINTS)
+        return (
+            "This looks like HLSL (" + ", ".join(isms[:5]) + ") in a GLSL file. Either save it "
+            "as .fx/.hlsl to grade it as HLSL, or write GLSL" + (f" ({swaps})." if swaps else ".")
+        )
+    unknown = set()
+    for m in messages:
+        hit = re.search(
+            r"`(\w+)' undeclared|'(\w+)' : undeclared|undeclared identifier '?(\w+)", m.text
+        )
+        if hit:
+            unknown.add(next(g for g in hit.groups() if g))
+    unknown -= known_names
+    if unknown:
+        return (
+            f"{', '.join(sorted(unknown))} is not provided by the grader for this exercise; "
+            f"the inputs and uniforms you can use are: {', '.join(sorted(known_names))}."
+        )
+    return "Fix the first error first: later errors often follow from it."

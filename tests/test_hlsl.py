@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 
 from grader import hlsl
+from grader.gl import FloatTarget
 from grader.errors import EnvironmentProblem
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -121,16 +122,8 @@ INPUT_VALUES = {"normal-mapping": NM_INPUTS, "shadow-mapping": SM_INPUTS}
 
 
 @pytest.fixture(scope="module")
-def ctx() -> Any:
-    moderngl = pytest.importorskip("moderngl")
-    try:
-        context = moderngl.create_context(
-            standalone=True, backend="egl", libgl="libGL.so.1", libegl="libEGL.so.1"
-        )
-    except Exception as exc:  # no EGL/Mesa: the GL half of these tests cannot run
-        pytest.skip(f"no headless OpenGL context (EGL/llvmpipe): {exc}")
-    yield context
-    context.release()
+def ctx(gl_ctx: Any) -> Any:
+    return gl_ctx
 
 
 def glsl_literal(values: tuple[float, ...]) -> str:
@@ -177,13 +170,12 @@ def render(
             owned.append(texture)
             if name in program:
                 program[name].value = unit
-        target = ctx.texture((1, 1), 4, dtype="f4")
-        fbo = ctx.framebuffer(color_attachments=[target])
+        target = FloatTarget(ctx, (1, 1))
         vao = ctx.vertex_array(program, [])
-        owned += [target, fbo, vao]
-        fbo.use()
+        owned += [target, vao]
+        target.use()
         vao.render(moderngl.TRIANGLES, vertices=3)
-        return np.frombuffer(fbo.read(components=4, dtype="f4"), "f4").copy()
+        return target.read().reshape(4).copy()
     finally:
         for obj in reversed(owned):
             obj.release()

@@ -31,7 +31,6 @@ poses:
     right:       [1.46, 1.12, 5.08]
     side-left:   [-5.2, 1.12, 0.92]
     front-right: [2.8, 1.12, 4.48]
-    far-right:   [4.75, 1.12, 2.32]
   lights:
     key:  [2.17, 1.16, 3.76]
     side: [-3.76, 1.16, 2.17]
@@ -42,7 +41,7 @@ poses:
     - [front-right, key]
     - [side-left, side]
     - [front-right, side]
-    - [far-right, side]
+    - [left, side]
     - [right, side]
   stress:
     - name: light-grazing

@@ -1,0 +1,171 @@
+"""The core's keyword-only entry points; the CLI is a thin layer over these.
+
+CLI defaults are read from these signatures (``DEFAULTS``), so the two cannot drift apart.
+"""
+
+from __future__ import annotations
+
+import inspect
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from grader import paths
+from grader.errors import ExitStatus, GraderError
+from grader.submission import Submission, SubmissionError, detect_exercise, load, read_bytes
+
+RENDER_SIZE = 512
+POSE_SETS = ("canonical", "stress", "all")
+
+
+class UsageError(GraderError):
+    """The grader was called wrongly (exit status 2)."""
+
+
+def resolve_exercise(exercise: str | None, sub: Submission) -> str:
+    """The exercise asked for, or the one the file name or content makes unambiguous."""
+    if exercise is not None:
+        if exercise not in paths.EXERCISES:
+            raise UsageError(
+                f"unknown exercise {exercise!r}; choose one of: {', '.join(paths.EXERCISES)}"
+            )
+        return exercise
+    found = detect_exercise(sub.name, sub.text)
+    if found is None:
+        raise UsageError(
+            f"cannot tell which exercise {sub.name} is for; pass --exercise "
+            f"({' or '.join(paths.EXERCISES)})"
+        )
+    return found
+
+
+def read_submission(path: Path, *, language: str | None = None) -> Submission:
+    """Read a file named on the command line: a missing file is a usage error (exit 2)."""
+    if not path.exists():
+        raise UsageError(f"no such file: {path}")
+    data = read_bytes(path)
+    return load(data=data, name=path.name, language=language)
+
+
+@dataclass(frozen=True)
+class RenderResult:
+    exercise: str
+    files: tuple[Path, ...]
+    sheet: Path
+    seconds: float
+
+
+def render(
+    *,
+    path: Path,
+    out: Path,
+    exercise: str | None = None,
+    size: int = RENDER_SIZE,
+    poses: str = "canonical",
+    language: str | None = None,
+    entry: str | None = None,
+    timeout: float = 60.0,
+) -> RenderResult:
+    """Render a shader at every pose of a set: one PNG per pose and a contact sheet."""
+    from grader import worker
+
+    if poses not in POSE_SETS:
+        raise UsageError(f"unknown pose set {poses!r}; choose one of: {', '.join(POSE_SETS)}")
+    if not 16 <= size <= 4096:
+        raise UsageError(f"--size must be between 16 and 4096, got {size}")
+    try:
+        sub = read_submission(path, language=language)
+    except SubmissionError as exc:
+        raise StudentFileError(str(exc)) from None
+    ex = resolve_exercise(exercise, sub)
+    out.mkdir(parents=True, exist_ok=True)
+    try:
+        answer = worker.run_in_child(
+            _render_child,
+            {
+                "text": sub.text,
+                "name": sub.name,
+                "language": sub.language,
+                "exercise": ex,
+                "out": str(out),
+                "size": size,
+                "poses": poses,
+                "entry": entry,
+            },
+            timeout=timeout,
+        )
+    except worker.ChildTimeout:
+        raise StudentFileError(
+            f"rendering took longer than {timeout:.0f} s; the shader is too heavy"
+        ) from None
+    if "compile_error" in answer:
+        lines = [f"{sub.name}:{m['line'] or '?'}: {m['message']}" for m in answer["compile_error"]]
+        raise StudentFileError("the shader does not compile:\n" + "\n".join(lines))
+    files = tuple(Path(f) for f in answer["files"])
+    return RenderResult(ex, files, Path(answer["sheet"]), float(answer["seconds"]))
+
+
+class StudentFileError(GraderError):
+    """The student's file cannot be rendered (compile error, too heavy): exit status 1."""
+
+    exit_status = ExitStatus.NOT_PASSED
+
+
+def _render_child(
+    *,
+    text: str,
+    name: str,
+    language: str,
+    exercise: str,
+    out: str,
+    size: int,
+    poses: str,
+    entry: str | None,
+) -> dict[str, Any]:
+    import hashlib
+    import time
+
+    from grader import gl, images
+    from grader.frontend import prepare
+    from grader.render import Renderer, ShaderBuildError
+    from grader.scene import load_scene
+    from grader.shaders import CompileFailure, parse_driver_log
+
+    start = time.perf_counter()
+    sub = Submission(
+        name=name, text=text, language=language, sha256=hashlib.sha256(text.encode()).hexdigest()
+    )
+    scene = load_scene(exercise)
+    ctx = gl.create_context()
+    renderer = Renderer(ctx, scene, size=size)
+    try:
+        prepared = prepare(sub, exercise=exercise, entry=entry)
+        try:
+            prog = renderer.program(prepared.glsl)
+        except ShaderBuildError as exc:
+            raise CompileFailure(parse_driver_log(exc.log, prepared.glsl)) from None
+    except CompileFailure as exc:
+        return {"compile_error": [m.as_dict() for m in exc.messages]}
+    folder = Path(out)
+    stem = Path(name).stem
+    files, imgs = [], []
+    for pose in scene.select(poses):
+        img = renderer.render(prog, pose, d3d=prepared.d3d)
+        imgs.append(img)
+        f = folder / f"{stem}_{pose.name}.png"
+        f.write_bytes(images.to_png_bytes(img))
+        files.append(str(f))
+    sheet = folder / f"{stem}_sheet.png"
+    sheet.write_bytes(images.to_png_bytes(images.contact_sheet(imgs)))
+    renderer.release()
+    ctx.release()
+    return {"files": files, "sheet": str(sheet), "seconds": time.perf_counter() - start}
+
+
+def defaults(fn: Any) -> dict[str, Any]:
+    """Keyword defaults of a core function, for the CLI's option defaults."""
+    return {
+        k: p.default
+        for k, p in inspect.signature(fn).parameters.items()
+        if p.default is not inspect.Parameter.empty
+    }

@@ -162,6 +162,81 @@ def _render_child(
     return {"files": files, "sheet": str(sheet), "seconds": time.perf_counter() - start}
 
 
+CHECK_TIMEOUT = 30.0
+
+
+def check(
+    *,
+    path: Path,
+    exercise: str | None = None,
+    size: int | None = None,
+    rubric: Path | None = None,
+    timeout: float = CHECK_TIMEOUT,
+    html: Path | None = None,
+    language: str | None = None,
+    entry: str | None = None,
+) -> dict[str, Any]:
+    """Grade one file: the SPEC §3 report. The GL work runs in a child with a wall-clock limit.
+
+    A student's failure (unreadable file, compile error, timeout) is a report; a wrong call
+    (missing file, unknown exercise, broken rubric) raises UsageError / ConfigError.
+    """
+    from grader import engine, worker
+    from grader.report import html as html_writer
+    from grader.rubric import load_rubric
+
+    if not path.exists():
+        raise UsageError(f"no such file: {path}")
+    if size is not None and not 32 <= size <= 1024:
+        raise UsageError(f"--size must be between 32 and 1024, got {size}")
+    name = str(path)
+    data = read_bytes(path)
+    try:
+        sub = load(data=data, name=path.name, language=language)
+    except SubmissionError as exc:
+        if exercise is None:
+            raise UsageError(f"{exc}; and without --exercise there is nothing to grade it against") from None
+        ex = resolve_exercise(exercise, Submission(path.name, "", "glsl", ""))
+        report = engine.failure_report(exercise=ex, submission=name, status="invalid_input",
+                                       message=str(exc), rubric=load_rubric(ex, rubric))
+        if html is not None:
+            html_writer.write(html, report)
+        return report
+    ex = resolve_exercise(exercise, sub)
+    rules = load_rubric(ex, rubric)  # a broken rubric is our caller's error: exit 2, before any work
+    try:
+        report = worker.run_in_child(
+            _check_child,
+            {"data": data, "name": name, "exercise": ex, "size": size, "rubric": rubric,
+             "html": str(html) if html else None, "language": language, "entry": entry},
+            timeout=timeout,
+        )
+    except worker.ChildTimeout:
+        report = engine.failure_report(
+            exercise=ex, submission=name, status="timeout", rubric=rules,
+            message=f"grading took longer than {timeout:g} s: the shader is too slow (long loops?)")
+    except worker.ChildFailed as exc:
+        report = engine.failure_report(exercise=ex, submission=name, status="internal_error",
+                                       message=f"the grader failed on this file: {exc}", rubric=rules)
+    if report["status"] in ("timeout", "internal_error") and html is not None:
+        html_writer.write(html, report)
+    return report
+
+
+def _check_child(
+    *, data: bytes, name: str, exercise: str, size: int | None, rubric: Path | None,
+    html: str | None, language: str | None, entry: str | None,
+) -> dict[str, Any]:
+    from grader.engine import Grader
+
+    grader = Grader(exercise=exercise, size=size, rubric=rubric)
+    try:
+        return grader.grade(source=data, submission=name, html=Path(html) if html else None,
+                            language=language, entry=entry)
+    finally:
+        grader.close()
+
+
 def defaults(fn: Any) -> dict[str, Any]:
     """Keyword defaults of a core function, for the CLI's option defaults."""
     return {

@@ -6,6 +6,8 @@ student's file that cannot even be rendered); ``--traceback`` shows the rest.
 
 from __future__ import annotations
 
+import json
+import os
 import sys
 import traceback
 from pathlib import Path
@@ -16,15 +18,12 @@ import click
 from grader import __version__, api
 from grader.errors import ExitStatus, GraderError
 from grader.paths import EXERCISES
+from grader.worker import jsonable
 
 EXERCISE = click.Choice(EXERCISES)
 
 
-class _Group(click.Group):
-    """Usage errors exit 2 (click's default too) and print one line."""
-
-
-@click.group(cls=_Group, context_settings={"help_option_names": ["-h", "--help"]})
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, prog_name="shader-grader")
 @click.option(
     "--traceback", "show_traceback", is_flag=True, help="Show the full traceback of our own errors."
@@ -110,6 +109,51 @@ def render(
     )
 
 
+_CHECK = api.defaults(api.check)
+
+
+@main.command()
+@click.argument("file", type=click.Path(path_type=Path))
+@click.option("--exercise", type=EXERCISE, help="Exercise id; guessed from the file when omitted.")
+@click.option("--format", "fmt", type=click.Choice(["text", "json", "gradescope"]), default="text",
+              show_default=True, help="What to print on stdout.")
+@click.option("--html", type=click.Path(path_type=Path, dir_okay=False),
+              help="Also write a self-contained HTML report with pictures.")
+@click.option("--rubric", type=click.Path(path_type=Path, dir_okay=False, exists=True),
+              help="A rubric YAML to use instead of the exercise's own.")
+@click.option("--size", type=click.IntRange(32, 1024), default=None,
+              help="Render size in pixels (default: the grader's calibrated size).")
+@click.option("--timeout", type=click.FloatRange(0.1, 3600), default=_CHECK["timeout"],
+              show_default=True, help="Seconds before a submission counts as too slow.")
+@click.option("--language", type=click.Choice(["glsl", "hlsl"]), help="Override detection.")
+@click.option("--entry", help="HLSL entry point (default: from the technique, else main/PS).")
+@click.pass_context
+def check(ctx: click.Context, file: Path, exercise: str | None, fmt: str, html: Path | None,
+          rubric: Path | None, size: int | None, timeout: float, language: str | None,
+          entry: str | None) -> None:
+    """Grade FILE: a score, what is wrong and how to fix it. Exit 0 passed, 1 not passed."""
+    try:
+        report = api.check(path=file, exercise=exercise, size=size, rubric=rubric,
+                           timeout=timeout, html=html, language=language, entry=entry)
+    except Exception as exc:
+        _fail(ctx, exc)
+        return
+    if fmt == "json":
+        click.echo(json.dumps(report, indent=2, ensure_ascii=False, default=jsonable))
+    elif fmt == "gradescope":
+        from grader.report.gradescope import to_gradescope
+
+        click.echo(json.dumps(to_gradescope(report), indent=2, ensure_ascii=False))
+    else:
+        from grader.report.text import render_text
+
+        color = sys.stdout.isatty() and not os.environ.get("NO_COLOR")
+        click.echo(render_text(report, color=color), nl=False)
+        if html is not None:
+            click.echo(f"HTML report: {html}")
+    ctx.exit(int(ExitStatus.PASSED if report["passed"] else ExitStatus.NOT_PASSED))
+
+
 def run(argv: list[str] | None = None) -> int:
     """Run the CLI in-process and return its exit status (for tests)."""
     try:
@@ -125,5 +169,3 @@ def run(argv: list[str] | None = None) -> int:
 if __name__ == "__main__":  # pragma: no cover
     sys.exit(main())
 
-
-_ = Any

@@ -30,3 +30,9 @@ def contact_sheet(images: list[np.ndarray], *, columns: int = 4, gap: int = 4) -
         r, c = divmod(i, columns)
         sheet[r * (h + gap) : r * (h + gap) + h, c * (w + gap) : c * (w + gap) + w] = img[..., :3]
     return sheet
+
+
+def heat(diff: np.ndarray, *, full_scale: float = 0.25) -> np.ndarray:
+    """A per-pixel difference as a heat map: black (none), red, yellow, white (>= full_scale)."""
+    t = np.clip(np.nan_to_num(np.asarray(diff, np.float32), nan=full_scale) / full_scale, 0.0, 1.0)
+    return np.stack([np.clip(t * 3, 0, 1), np.clip(t * 3 - 1, 0, 1), np.clip(t * 3 - 2, 0, 1)], -1)

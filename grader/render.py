@@ -87,6 +87,7 @@ class Renderer:
         self.objects: list[dict[str, Any]] = []
         self._depth_maps: dict[tuple[str, bool], Any] = {}
         self._analysis: Program | None = None
+        self._empty: Any = None
         needed = {ATTRIBUTES[a] for a in ATTRIBUTES if a in scene.vertex_shader}
         for obj in scene.objects:
             mesh = build_mesh(obj.mesh)
@@ -213,19 +214,31 @@ class Renderer:
         self._depth_maps[key] = tex
         return tex
 
+    def _empty_map(self) -> Any:
+        if self._empty is None:
+            data = np.ones(1, "f4").tobytes()
+            self._empty = self.res.add(self.ctx.texture((1, 1), 1, data, dtype="f4"))
+            self._empty.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
+        return self._empty
+
     def render(
         self,
         prog: Program,
         pose: Pose,
         *,
         overrides: dict[str, UniformValue] | None = None,
-        d3d: bool = False,
+        d3d: bool = False, empty_shadow: bool = False,
     ) -> np.ndarray:
-        """One float image (H, W, 4), top row first, of ``prog`` at ``pose``."""
+        """One float image (H, W, 4), top row first, of ``prog`` at ``pose``.
+
+        ``empty_shadow`` binds a shadow map that stores xMaxDepth everywhere: nothing is shadowed.
+        """
         scene, ctx = self.scene, self.ctx
         uniforms = pose_uniforms(scene, pose)
         uniforms.update(overrides or {})
-        shadow_tex = self.depth_map(pose, d3d=d3d) if "shadow_depth" in scene.passes else None
+        shadow_tex = None
+        if "shadow_depth" in scene.passes:
+            shadow_tex = self._empty_map() if empty_shadow else self.depth_map(pose, d3d=d3d)
         view = geometry.look_at(pose.eye, pose.target)
         proj = geometry.perspective(scene.camera.fov, 1.0, scene.camera.near, scene.camera.far)
         self.target.use()

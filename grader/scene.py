@@ -81,6 +81,9 @@ class Scene:
     camera: Camera
     light: SpotLight | None
     poses: tuple[Pose, ...]
+    variants: dict[str, dict[str, UniformValue]]
+    stress_variants: tuple[str, ...]
+    empty_shadow: frozenset[str]  # variants rendered with a shadow map that holds nothing
     digest: str
 
     def select(self, which: str) -> tuple[Pose, ...]:
@@ -263,6 +266,21 @@ def load_scene(exercise: str, *, root: Path | None = None) -> Scene:
             raise ln.error("cone_inner", "must be smaller than cone_outer")
     if ("shadow_depth" in passes) != (light is not None):
         raise doc.error("passes", "a shadow_depth pass needs a light section, and only then")
+    vnode = doc.node("variants")
+    variants, empty = {}, set()
+    for k in list(vnode.data):
+        sub = vnode.node(k)
+        if sub.has("shadow_map"):
+            sub.choice("shadow_map", ("empty", "scene"))
+            if sub.data.pop("shadow_map") == "empty":
+                empty.add(k)
+        variants[k] = _uniforms(sub)
+    if "full" not in variants or variants["full"]:
+        raise vnode.error("full", "every scene needs a variant 'full' with no overrides")
+    stress_variants = tuple(doc.raw("stress_variants", ["full"]))
+    for v in stress_variants:
+        if v not in variants:
+            raise doc.error("stress_variants", f"{v!r} is not one of the variants")
     scene = Scene(
         exercise=exercise,
         title=doc.text("title"),
@@ -275,6 +293,9 @@ def load_scene(exercise: str, *, root: Path | None = None) -> Scene:
         camera=camera,
         light=light,
         poses=_poses(doc.node("poses"), exercise),
+        variants=variants,
+        stress_variants=stress_variants,
+        empty_shadow=frozenset(empty),
         digest=_digest(folder),
     )
     doc.done()

@@ -30,6 +30,19 @@ class ChildFailed(Exception):
     """The child died (signal, exit) or raised: message says how."""
 
 
+def jsonable(obj: Any) -> Any:
+    """numpy scalars and arrays as plain JSON values (for ``json.dumps(default=...)``)."""
+    import numpy as np
+
+    if isinstance(obj, np.generic):
+        return obj.item()
+    if isinstance(obj, np.ndarray):
+        return obj.tolist()
+    if isinstance(obj, set | frozenset | tuple):
+        return sorted(obj) if isinstance(obj, set | frozenset) else list(obj)
+    raise TypeError(f"{type(obj).__name__} is not JSON serializable")
+
+
 def _child(conn: Any, target: Callable[..., dict[str, Any]], kwargs: dict[str, Any]) -> None:
     try:
         result = {"ok": True, "value": target(**kwargs)}
@@ -40,7 +53,7 @@ def _child(conn: Any, target: Callable[..., dict[str, Any]], kwargs: dict[str, A
             "traceback": traceback.format_exc(),
             "type": type(exc).__name__,
         }
-    conn.send_bytes(json.dumps(result).encode("utf-8"))
+    conn.send_bytes(json.dumps(result, default=jsonable).encode("utf-8"))
     conn.close()
     os._exit(0)  # skip atexit/GL teardown: the parent only needs the answer
 

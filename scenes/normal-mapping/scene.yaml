@@ -20,6 +20,18 @@ uniforms:                      # every uniform of SPEC §2; poses may override
   kSpecular: 0.7
   shininess: 16.0
 
+# Feature isolation: the grader owns every uniform, so each check compares renders with one term
+# switched off or rescaled. Each variant is rendered at every canonical pose for the student, the
+# references, the template and the known mistakes; stress poses use stress_variants.
+variants:
+  full: {}
+  diffuse: {kSpecular: 0.0}
+  ambient: {kDiffuse: 0.0, kSpecular: 0.0}
+  specular: {kAmbient: 0.0, kDiffuse: 0.0}
+  scaled: {kAmbient: 0.3, kDiffuse: 0.45, kSpecular: 0.0, lightColor: [1.0, 0.75, 0.5]}
+  specular2: {kAmbient: 0.0, kDiffuse: 0.0, kSpecular: 0.35, shininess: 48.0}
+stress_variants: [full, specular]
+
 camera: {fov: 38.0, near: 0.1, far: 50.0, target: [0.0, 0.0, 0.0]}
 
 poses:

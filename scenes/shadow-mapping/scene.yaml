@@ -30,6 +30,14 @@ uniforms:
   kAmbient: 0.2
   kDiffuse: 0.9
 
+# Feature isolation (see normal-mapping/scene.yaml). "ambient" is the student's own ambient term,
+# which its shadowed pixels must equal: kDiffuse = 0 and a shadow map with nothing in it
+# (`shadow_map: empty`), so that no point is shadowed whatever the student's test does.
+variants:
+  full: {}
+  ambient: {kDiffuse: 0.0, shadow_map: empty}
+stress_variants: [full, ambient]
+
 light:
   cone_outer: 34.0             # half angle in degrees: spotCosOuter = cos(34°)
   cone_inner: 26.0

@@ -1,0 +1,71 @@
+"""The checks of SPEC §4: one module per check id, each ``measure(ev, params) -> Measure``.
+
+A check module declares ``EXERCISES``, ``HIGHER_IS_BETTER``, ``PARAMS`` (defaults of its
+rubric parameters), ``TITLE`` and ``HINT``. Checks never touch GL: they get arrays (Evidence).
+Adding a check = one module here + one entry in each rubric that uses it.
+"""
+
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass, field
+from types import ModuleType
+from typing import Any
+
+import numpy as np
+
+from grader.scene import Pose, Scene
+
+#: SPEC §4 order, which is also the report's order.
+ORDER = {
+    "normal-mapping": ("compiles", "finite_output", "base_lighting", "normal_map", "specular",
+                       "specular_view_dependent", "image_match"),
+    "shadow-mapping": ("compiles", "finite_output", "spotlight", "shadows_present",
+                       "shadow_placement", "shadow_ambient_only", "no_acne", "image_match"),
+}
+
+
+def ids(exercise: str) -> tuple[str, ...]:
+    return ORDER[exercise]
+
+
+def get(check_id: str) -> ModuleType:
+    return importlib.import_module(f"grader.checks.{check_id}")
+
+
+class RenderSet(dict[tuple[str, str], np.ndarray]):
+    """Renders of one shader keyed by (variant, pose name)."""
+
+    def at(self, variant: str, pose: Pose | str) -> np.ndarray:
+        return self[(variant, pose if isinstance(pose, str) else pose.name)]
+
+
+@dataclass
+class Evidence:
+    """Everything a check may look at: float renders and the grader's G-buffers."""
+
+    exercise: str
+    scene: Scene
+    canonical: tuple[Pose, ...]
+    stress: tuple[Pose, ...]
+    student: RenderSet
+    refs: dict[str, RenderSet]
+    template: RenderSet
+    gbuffer: dict[str, np.ndarray]  # pose name -> analysis.frag output
+    cache: dict[str, Any] = field(default_factory=dict)  # masks shared between checks
+
+    def uniform(self, variant: str, name: str) -> Any:
+        return self.scene.variants[variant].get(name, self.scene.uniforms[name])
+
+    def covered(self, pose: Pose) -> np.ndarray:
+        return np.asarray(self.gbuffer[pose.name][..., 3] > 0.5)
+
+
+@dataclass(frozen=True)
+class Measure:
+    """A check's measured value (compared with the rubric's thresholds) and what to tell."""
+
+    value: float
+    message: str
+    metrics: dict[str, Any] = field(default_factory=dict)
+    hint: str | None = None  # overrides the module's HINT when the failure has a clearer cause

@@ -1,0 +1,59 @@
+"""Shared masks of the shadow-mapping checks (not a check itself).
+
+From the grader's G-buffer (analysis.frag): m = stored - viewPosLight.z / xMaxDepth, the lab's
+shadow-test margin. The reference (bias 0.01) shadows where m < -0.01; a bias anywhere in
+0.005..0.02, or none, moves the verdict only for -0.025 <= m <= 0.002, so that band counts for
+no check.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from grader import metrics
+from grader.checks import Evidence
+from grader.scene import Pose
+
+SHADOWED_BELOW = -0.025
+LIT_ABOVE = 0.002
+SPOT_MIN = 0.5
+NDOTL_MIN = 0.15
+DIFFUSE_MIN = 0.05
+STUDENT_SHADOW = 0.5  # share of the direct light a pixel lost to count as shadowed
+
+
+@dataclass(frozen=True)
+class Masks:
+    cone: np.ndarray  # covered, well inside the cone, facing the light: shadows are visible
+    ref_shadow: np.ndarray  # cone & shadowed for every accepted bias
+    ref_lit: np.ndarray  # cone & lit for every accepted bias (and none)
+    outside: np.ndarray  # covered & outside the cone: ambient only
+    direct: np.ndarray  # luminance of the direct light (unshadowed minus ambient), reference
+    darkening: np.ndarray  # share of the direct light the student's pixel lost (1 = ambient only)
+    student_shadow: np.ndarray  # cone & darkening > STUDENT_SHADOW
+
+
+def masks(ev: Evidence, pose: Pose) -> Masks:
+    key = ("masks", pose.name)
+    if key not in ev.cache:
+        g = metrics.finite(ev.gbuffer[pose.name])
+        ref = next(iter(ev.refs.values()))
+        unshadowed = metrics.luminance(ev.template.at("full", pose))
+        ambient = metrics.luminance(ref.at("ambient", pose))
+        direct = unshadowed - ambient
+        covered = g[..., 3] > 0.5
+        cone = covered & (g[..., 1] > SPOT_MIN) & (g[..., 2] > NDOTL_MIN) & (direct > DIFFUSE_MIN)
+        darkening = (unshadowed - metrics.luminance(ev.student.at("full", pose))) / np.maximum(direct, 1e-3)
+        ev.cache[key] = Masks(
+            cone=cone,
+            ref_shadow=cone & (g[..., 0] < SHADOWED_BELOW),
+            ref_lit=cone & (g[..., 0] > LIT_ABOVE),
+            outside=covered & (g[..., 1] < 0.01),
+            direct=direct,
+            darkening=np.asarray(darkening, np.float32),
+            student_shadow=cone & (darkening > STUDENT_SHADOW),
+        )
+    m: Masks = ev.cache[key]
+    return m

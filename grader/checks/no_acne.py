@@ -1,0 +1,29 @@
+"""no_acne: lit surfaces do not shadow themselves.
+
+Share of the points that the reference lights for every accepted bias (and with none) that the
+student darkens noticeably, worst over all poses, stress poses included (grazing light is where
+acne shows).
+"""
+
+from __future__ import annotations
+
+from grader import metrics
+from grader.checks import Evidence, Measure, _sm
+
+EXERCISES = ("shadow-mapping",)
+HIGHER_IS_BETTER = False
+PARAMS: dict[str, float] = {"darkening": 0.25}
+TITLE = "No shadow acne"
+HINT = ("Compare with a small bias in units of xMaxDepth, as the lab does: lit when "
+        "stored >= viewPosLight.z / xMaxDepth - 0.01; compare depths in the same units.")
+
+
+def measure(ev: Evidence, params: dict[str, float]) -> Measure:
+    shares = {}
+    for pose in ev.canonical + ev.stress:
+        m = _sm.masks(ev, pose)
+        shares[pose.name] = metrics.masked_mean(m.darkening > params["darkening"], m.ref_lit)
+    worst = max(shares, key=lambda n: shares[n])
+    value = shares[worst]
+    return Measure(value, f"{value:.1%} of the lit surface points are darkened at worst ({worst})",
+                   {"per_pose": {k: round(v, 4) for k, v in shares.items()}})

@@ -1,0 +1,36 @@
+"""shadow_ambient_only: shadowed points get exactly the ambient term.
+
+Inside the reference's shadow, where the student shadows too, the student's colour is compared
+with its own ambient-only render (kDiffuse = 0), relative to the direct light's size.
+"""
+
+from __future__ import annotations
+
+from grader import metrics
+from grader.checks import Evidence, Measure, _sm
+
+EXERCISES = ("shadow-mapping",)
+HIGHER_IS_BETTER = False
+PARAMS: dict[str, float] = {}
+TITLE = "Shadow is ambient light only"
+HINT = ("In shadow, output the ambient term alone: fragColor = vec4(kAmbient * albedo, 1.0); "
+        "not black, not a fraction of the diffuse light.")
+
+
+def measure(ev: Evidence, params: dict[str, float]) -> Measure:
+    err = scale = 0.0
+    pixels = 0
+    for pose in ev.canonical:
+        m = _sm.masks(ev, pose)
+        both = m.ref_shadow & m.student_shadow
+        pixels += int(both.sum())
+        diff = metrics.abs_diff(ev.student.at("full", pose), ev.student.at("ambient", pose))
+        err += metrics.masked_mean(diff, both)
+        scale += metrics.masked_mean(m.direct, m.cone, empty=1.0)
+    if pixels == 0:
+        return Measure(1e6, "no shadowed points to check: the shader casts no shadow where the "
+                       "reference does", {"pixels": 0},
+                       hint="First make the shadows appear (see shadows_present).")
+    value = metrics.ratio(err, scale)
+    return Measure(value, f"shadowed points differ from the ambient term by {value:.1%} of the "
+                   f"direct light ({pixels} pixels)", {"pixels": pixels})

@@ -1,0 +1,30 @@
+"""shadows_present: occluded points inside the cone are darker than they would be lit.
+
+Value: the share of the direct light that the student's occluded pixels lose, averaged over the
+canonical poses (1 = ambient only as in the reference, 0 = no shadow).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from grader import metrics
+from grader.checks import Evidence, Measure, _sm
+
+EXERCISES = ("shadow-mapping",)
+HIGHER_IS_BETTER = True
+PARAMS: dict[str, float] = {}
+TITLE = "Shadows are there"
+HINT = ("Read the stored depth with texture(shadowMap, st).x at st = lightClipPos.xy / "
+        "lightClipPos.w * 0.5 + 0.5 and compare it with viewPosLight.z / xMaxDepth - 0.01.")
+
+
+def measure(ev: Evidence, params: dict[str, float]) -> Measure:
+    values = []
+    for pose in ev.canonical:
+        m = _sm.masks(ev, pose)
+        values.append(metrics.masked_mean(np.clip(m.darkening, -1.0, 2.0), m.ref_shadow))
+    value = float(np.mean(values))
+    msg = (f"occluded points lose {value:.0%} of the direct light on average "
+           f"(the reference: 100%)")
+    return Measure(value, msg, {"per_pose": {p.name: round(v, 3) for p, v in zip(ev.canonical, values, strict=True)}})

@@ -1,0 +1,50 @@
+"""specular: a Phong or Blinn-Phong term with kSpecular and shininess.
+
+The specular-only renders (kAmbient = kDiffuse = 0) at the default and at another kSpecular and
+shininess are compared with each reference model's, on the pixels the reference lights directly
+(where n.l <= 0 both gated and ungated forms are accepted). The best model counts.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from grader import metrics
+from grader.checks import Evidence, Measure, _nm
+
+EXERCISES = ("normal-mapping",)
+HIGHER_IS_BETTER = False
+PARAMS: dict[str, float] = {}
+TITLE = "Specular term"
+HINT = ("Add kSpecular * pow(max(dot(n, h), 0.0), shininess) * lightColor with h = normalize(l + v) "
+        "(Blinn-Phong), or kSpecular * pow(max(dot(reflect(-l, n), v), 0.0), shininess) * lightColor "
+        "(Phong); use the uniforms, not constants.")
+VARIANTS = ("specular", "specular2")
+
+
+def measure(ev: Evidence, params: dict[str, float]) -> Measure:
+    results: dict[str, dict[str, float]] = {}
+    for name, ref in ev.refs.items():
+        per_variant = {}
+        for variant in VARIANTS:
+            err = mag = 0.0
+            for pose in ev.canonical:
+                lit = _nm.lit_mask(ev, pose)
+                r = metrics.finite(ref.at(variant, pose))[..., :3]
+                err += metrics.masked_mean(metrics.abs_diff(ev.student.at(variant, pose), r), lit)
+                mag += metrics.masked_mean(np.abs(r).mean(-1), lit)
+            per_variant[variant] = metrics.ratio(err, mag)
+        results[name] = per_variant
+    best = min(results, key=lambda n: max(results[n].values()))
+    value = max(results[best].values())
+    d, s = results[best]["specular"], results[best]["specular2"]
+    if value <= 0.15:
+        msg = f"specular term matches the {best} reference (relative error {value:.3f})"
+    elif d >= 0.9 and all(max(v.values()) >= 0.9 for v in results.values()):
+        msg = f"no specular highlight found (relative error {value:.2f}; 1 is no highlight)"
+    elif d <= 0.15 < s:
+        msg = (f"the highlight matches at the default kSpecular/shininess but not at others "
+               f"(relative error {s:.2f}): kSpecular or shininess is not used")
+    else:
+        msg = f"specular term differs from both reference models (best: {best}, relative error {value:.2f})"
+    return Measure(value, msg, {"reference": best, **{f"{n}_{k}": round(v, 4) for n, r in results.items() for k, v in r.items()}})

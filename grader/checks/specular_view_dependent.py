@@ -1,0 +1,63 @@
+"""specular_view_dependent: the highlight moves with the camera as the reference's does.
+
+For each light, the highlight's centroid on the cube's surface (world space, weighted by the
+specular-only render) is found at every camera; the motion between every pair of cameras is
+compared with the reference's. A constant view vector (the lab's footnote defect) gives a
+highlight that stays put: error 1.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+from grader import metrics
+from grader.checks import Evidence, Measure, RenderSet, _nm
+from grader.scene import Pose
+
+EXERCISES = ("normal-mapping",)
+HIGHER_IS_BETTER = False
+PARAMS: dict[str, float] = {}
+TITLE = "Highlight moves with the camera"
+HINT = ("The view vector must point from the surface to the camera: v = normalize(eyePos - worldPos) "
+        "in world space, or normalize(viewDirTS) in tangent space, never a constant.")
+
+
+def _centroid(ev: Evidence, renders: RenderSet, pose: Pose) -> np.ndarray | None:
+    spec = metrics.luminance(renders.at("specular", pose))
+    weights = np.where(_nm.lit_mask(ev, pose), spec, 0.0)
+    return metrics.weighted_centroid(ev.gbuffer[pose.name][..., :3], weights)
+
+
+def measure(ev: Evidence, params: dict[str, float]) -> Measure:
+    groups: dict[tuple[float, ...], list[Pose]] = {}
+    for pose in ev.canonical:
+        groups.setdefault(pose.light, []).append(pose)
+    student = {p.name: _centroid(ev, ev.student, p) for p in ev.canonical}
+    missing = [n for n, c in student.items() if c is None]
+    if missing:
+        return Measure(1e6, f"no highlight at {len(missing)} of {len(student)} poses (e.g. {missing[0]})",
+                       {"missing": missing})
+    results = {}
+    for name, ref in ev.refs.items():
+        err = motion = 0.0
+        for poses in groups.values():
+            rc = {p.name: _centroid(ev, ref, p) for p in poses}
+            for a, b in itertools.combinations(poses, 2):
+                ra, rb = rc[a.name], rc[b.name]
+                if ra is None or rb is None:
+                    continue
+                m_ref = ra - rb
+                m_stu = student[a.name] - student[b.name]  # type: ignore[operator]
+                err += float(np.linalg.norm(m_stu - m_ref))
+                motion += float(np.linalg.norm(m_ref))
+        results[name] = (metrics.ratio(err, motion), motion)
+    best = min(results, key=lambda n: results[n][0])
+    value, motion = results[best]
+    if value <= 0.3:
+        msg = f"the highlight moves with the camera like the {best} reference's (error {value:.2f})"
+    else:
+        msg = (f"the highlight does not move with the camera as it should: its motion differs from "
+               f"the reference's by {value:.0%} (0% is the same motion, 100% a highlight that stays put)")
+    return Measure(value, msg, {"reference": best, "reference_motion": round(motion, 3)})

@@ -1,0 +1,121 @@
+"""Image measures for the checks: pure numpy, defined on empty masks, constant images and NaN.
+
+Every function returns a finite float (or a finite array); "no evidence" is a documented value,
+never a division by zero or a NaN verdict.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+LUMA = np.array([0.2126, 0.7152, 0.0722], np.float32)
+
+
+def finite(img: np.ndarray) -> np.ndarray:
+    """NaN and Inf replaced: NaN -> 0, +Inf -> 1, -Inf -> 0 (for measures; finiteness is its own check)."""
+    return np.nan_to_num(np.asarray(img, np.float32), nan=0.0, posinf=1.0, neginf=0.0)
+
+
+def luminance(img: np.ndarray) -> np.ndarray:
+    return np.asarray(finite(img)[..., :3] @ LUMA, np.float32)
+
+
+def nonfinite_share(img: np.ndarray) -> float:
+    """Share of pixels with a NaN or Inf in any colour channel."""
+    rgb = np.asarray(img)[..., :3]
+    if rgb.size == 0:
+        return 0.0
+    return float((~np.isfinite(rgb)).any(axis=-1).mean())
+
+
+def masked_mean(values: np.ndarray, mask: np.ndarray, *, empty: float = 0.0) -> float:
+    """Mean of ``values`` where ``mask``; ``empty`` when the mask selects nothing."""
+    m = np.asarray(mask, bool)
+    n = int(m.sum())
+    if n == 0:
+        return empty
+    return float(finite(values)[m].mean())
+
+
+def abs_diff(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Per-pixel mean absolute RGB difference, NaN counted as far away (1 per channel)."""
+    d = np.abs(np.asarray(a, np.float32)[..., :3] - np.asarray(b, np.float32)[..., :3])
+    return np.asarray(np.nan_to_num(d, nan=1.0, posinf=1.0, neginf=1.0).mean(axis=-1), np.float32)
+
+
+def ratio(num: float, den: float, *, eps: float = 1e-6, empty: float = 0.0) -> float:
+    """num / den, with ``empty`` when both are ~0 and a large finite value when only den is."""
+    if abs(den) < eps:
+        return empty if abs(num) < eps else 1e6
+    return float(num / den)
+
+
+def iou(a: np.ndarray, b: np.ndarray, *, empty: float = 1.0) -> float:
+    """Intersection over union of two masks; ``empty`` (agreement) when both are empty."""
+    a, b = np.asarray(a, bool), np.asarray(b, bool)
+    union = int((a | b).sum())
+    if union == 0:
+        return empty
+    return float((a & b).sum() / union)
+
+
+def weighted_centroid(points: np.ndarray, weights: np.ndarray) -> np.ndarray | None:
+    """Weighted mean of (H, W, 3) points; None when the weights sum to ~0 (no highlight)."""
+    w = np.clip(finite(weights), 0.0, None)
+    total = float(w.sum())
+    if total < 1e-6:
+        return None
+    return np.asarray((finite(points) * w[..., None]).sum(axis=(0, 1)) / total)
+
+
+# --- SSIM ----------------------------------------------------------------------------------
+
+
+def _gaussian_kernel(sigma: float, truncate: float) -> np.ndarray:
+    radius = int(truncate * sigma + 0.5)
+    x = np.arange(-radius, radius + 1, dtype=np.float64)
+    k = np.exp(-0.5 * (x / sigma) ** 2)
+    return k / k.sum()
+
+
+def _filter(img: np.ndarray, k: np.ndarray) -> np.ndarray:
+    """Separable filtering with half-sample symmetric borders (scipy's 'reflect')."""
+    r = len(k) // 2
+    p = np.pad(img, r, mode="symmetric")
+    h, w = img.shape
+    rows = sum(k[i] * p[:, i : i + w] for i in range(len(k)))
+    return np.asarray(sum(k[i] * rows[i : i + h, :] for i in range(len(k))))
+
+
+def ssim(
+    a: np.ndarray, b: np.ndarray, *, data_range: float = 1.0, sigma: float = 1.5,
+    truncate: float = 3.5, mask: np.ndarray | None = None,
+) -> float:
+    """Mean SSIM of two single-channel images (Wang et al. 2004), as scikit-image computes it
+    with ``gaussian_weights=True, sigma=1.5, use_sample_covariance=False``.
+
+    Written out because skimage takes ~130 ms at 512² through generic filters; this matches it to
+    1e-6 (tests/test_metrics.py). With ``mask``, the mean is over the masked pixels only.
+
+    References: Z. Wang, A. C. Bovik, H. R. Sheikh, E. P. Simoncelli, "Image quality assessment:
+    from error visibility to structural similarity", IEEE TIP 13(4), 2004.
+    """
+    x = finite(a).astype(np.float64)
+    y = finite(b).astype(np.float64)
+    if x.shape != y.shape or x.ndim != 2:
+        raise ValueError(f"ssim needs two 2-D images of one shape, got {x.shape} and {y.shape}")
+    k = _gaussian_kernel(sigma, truncate)
+    pad = len(k) // 2
+    if min(x.shape) <= 2 * pad:
+        raise ValueError(f"images of {x.shape} are too small for an SSIM window of {len(k)}")
+    c1, c2 = (0.01 * data_range) ** 2, (0.03 * data_range) ** 2
+    ux, uy = _filter(x, k), _filter(y, k)
+    vx = _filter(x * x, k) - ux * ux
+    vy = _filter(y * y, k) - uy * uy
+    vxy = _filter(x * y, k) - ux * uy
+    s = ((2 * ux * uy + c1) * (2 * vxy + c2)) / ((ux * ux + uy * uy + c1) * (vx + vy + c2))
+    inner = (slice(pad, -pad), slice(pad, -pad))
+    if mask is None:
+        return float(s[inner].mean())
+    m = np.asarray(mask, bool)[inner]
+    return float(s[inner][m].mean()) if m.any() else 1.0

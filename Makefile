@@ -39,6 +39,7 @@ demo: setup
 
 test: setup
 	$(BIN)/ruff check grader tests scripts benchmarks
+	$(BIN)/ruff format --check grader tests scripts benchmarks
 	$(BIN)/mypy
 	$(BIN)/pytest -q
 

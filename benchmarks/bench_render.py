@@ -27,7 +27,7 @@ def main() -> None:
     ap.add_argument("--size", type=int, default=256)
     ap.add_argument("--repeat", type=int, default=7)
     args = ap.parse_args()
-    ctx = gl.create_context()
+    ctx = gl.shared_context()
     print(f"renderer: {gl.renderer_info(ctx)['renderer']}, size {args.size}")
     for exercise, ref in REFERENCES.items():
         scene = load_scene(exercise)
@@ -55,7 +55,6 @@ def main() -> None:
             f"{exercise}: {len(poses)} canonical poses in {cold:.3f} s with depth passes, "
             f"{warm:.3f} s with cached depth maps (median of {args.repeat}; goal <= 0.300 s)"
         )
-    ctx.release()
 
 
 if __name__ == "__main__":

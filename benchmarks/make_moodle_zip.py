@@ -28,12 +28,64 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 
-FIRST = ["Ana", "Ivan", "Marija", "Luka", "Petra", "Marko", "Iva", "Josip", "Lucija", "Đuro",
-         "Šime", "Željka", "Matej", "Dora", "Tin", "Nikolina", "Ćiril", "Zdenka", "Karlo",
-         "Mia", "Filip", "Lana", "Hrvoje", "Tena", "Bruno", "Sara", "Dino", "Ema", "Žarko"]
-LAST = ["Kovačević", "Horvat", "Babić", "Marić", "Jurić", "Novak", "Knežević", "Vuković",
-        "Đurić", "Šimić", "Žužić", "Čačić", "Ćorić", "Perić", "Božić", "Pavlović", "Grgić",
-        "Matić", "Tomić", "Kos", "Šarić", "Lončar", "Filipović", "Čop", "Radić"]
+FIRST = [
+    "Ana",
+    "Ivan",
+    "Marija",
+    "Luka",
+    "Petra",
+    "Marko",
+    "Iva",
+    "Josip",
+    "Lucija",
+    "Đuro",
+    "Šime",
+    "Željka",
+    "Matej",
+    "Dora",
+    "Tin",
+    "Nikolina",
+    "Ćiril",
+    "Zdenka",
+    "Karlo",
+    "Mia",
+    "Filip",
+    "Lana",
+    "Hrvoje",
+    "Tena",
+    "Bruno",
+    "Sara",
+    "Dino",
+    "Ema",
+    "Žarko",
+]
+LAST = [
+    "Kovačević",
+    "Horvat",
+    "Babić",
+    "Marić",
+    "Jurić",
+    "Novak",
+    "Knežević",
+    "Vuković",
+    "Đurić",
+    "Šimić",
+    "Žužić",
+    "Čačić",
+    "Ćorić",
+    "Perić",
+    "Božić",
+    "Pavlović",
+    "Grgić",
+    "Matić",
+    "Tomić",
+    "Kos",
+    "Šarić",
+    "Lončar",
+    "Filipović",
+    "Čop",
+    "Radić",
+]
 
 FALLBACK = {
     "normal-mapping": {
@@ -88,16 +140,19 @@ def sources(exercise: str) -> list[tuple[str, bytes]]:
     corpus = ROOT / "tests" / "corpus" / exercise
     found += [(p.name, p.read_bytes()) for p in sorted(corpus.glob("*.frag"))]
     stem = exercise.replace("-", "_")
-    found += [(p.name, p.read_bytes()) for p in sorted((ROOT / "reference_shaders").glob(
-        f"{stem}*.frag"))]
+    found += [
+        (p.name, p.read_bytes()) for p in sorted((ROOT / "reference_shaders").glob(f"{stem}*.frag"))
+    ]
     template = ROOT / "student_templates" / f"{stem}.frag"
     if template.is_file():
         found.append((template.name, template.read_bytes()))
     if not found:
         good = FALLBACK[exercise]["correct"]
-        found = [("correct.frag", good),
-                 ("no_specular.frag", good.replace(b"kSpecular *", b"0.0 *")),
-                 ("swapped.frag", good.replace(b"max(dot(n, l), 0.0)", b"max(dot(l, l), 0.0)"))]
+        found = [
+            ("correct.frag", good),
+            ("no_specular.frag", good.replace(b"kSpecular *", b"0.0 *")),
+            ("swapped.frag", good.replace(b"max(dot(n, l), 0.0)", b"max(dot(l, l), 0.0)")),
+        ]
     return found
 
 
@@ -105,33 +160,52 @@ def onlinetext_page(source: bytes) -> bytes:
     """How Moodle exports a pasted shader: one paragraph per line, HTML-escaped."""
     lines = source.decode("utf-8", errors="replace").splitlines()
     body = "".join(f"<p>{html.escape(line).replace('  ', '&nbsp; ')}</p>" for line in lines)
-    return (f'<!DOCTYPE html><html><head><meta charset="UTF-8"></head><body>{body}'
-            "</body></html>").encode()
+    return (
+        f'<!DOCTYPE html><html><head><meta charset="UTF-8"></head><body>{body}</body></html>'
+    ).encode()
 
 
 def heavy_loop(source: bytes) -> bytes:
     text = source.decode("utf-8", errors="replace")
-    loop = ("    float acc = 0.0;\n"
-            "    for (int i = 0; i < 200000000; ++i) { acc += sin(float(i)); }\n"
-            "    if (acc > 1e30) discard;\n")
-    return re.sub(r"void\s+main\s*\(\s*(void)?\s*\)\s*\{", lambda m: m.group() + "\n" + loop,
-                  text, count=1).encode("utf-8")
+    loop = (
+        "    float acc = 0.0;\n"
+        "    for (int i = 0; i < 200000000; ++i) { acc += sin(float(i)); }\n"
+        "    if (acc > 1e30) discard;\n"
+    )
+    return re.sub(
+        r"void\s+main\s*\(\s*(void)?\s*\)\s*\{", lambda m: m.group() + "\n" + loop, text, count=1
+    ).encode("utf-8")
 
 
-def build(out: Path, *, n: int, exercise: str, seed: int,
-          worksheet: Path | None = None) -> dict[str, int]:
+def build(
+    out: Path, *, n: int, exercise: str, seed: int, worksheet: Path | None = None
+) -> dict[str, int]:
     rng = random.Random(seed)
     pool = sources(exercise)
     names: set[str] = set()
     counts: dict[str, int] = {}
     rows: list[list[str]] = []
-    hostile = ["empty", "binary", "huge", "non-utf8", "compile-error", "heavy-loop", "pdf-only",
-               "ambiguous", "with-vertex", "zip-slip", "symlink", "nested", "onlinetext-empty"]
+    hostile = [
+        "empty",
+        "binary",
+        "huge",
+        "non-utf8",
+        "compile-error",
+        "heavy-loop",
+        "pdf-only",
+        "ambiguous",
+        "with-vertex",
+        "zip-slip",
+        "symlink",
+        "nested",
+        "onlinetext-empty",
+    ]
     kinds = hostile * max(1, n // 100)  # ~13 % hostile
     kinds += ["normal"] * (n - len(kinds))
     rng.shuffle(kinds)
     stem = exercise.replace("-", "_")
     with zipfile.ZipFile(out, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+
         def put(name: str, data: bytes, mode: int = stat.S_IFREG | 0o644) -> None:
             info = zipfile.ZipInfo(name, date_time=(2024, 12, 2, 10, 15, 0))
             info.compress_type = zipfile.ZIP_DEFLATED
@@ -151,13 +225,16 @@ def build(out: Path, *, n: int, exercise: str, seed: int,
             layout = rng.choice(["4.1", "4.1", "3.x", "flat", "onlinetext"])
             base = f"{name}_{pid}_assignsubmission_file"
             folder = {"4.1": base + "/", "3.x": base + "_/", "flat": base + "_"}.get(
-                layout, base + "/")
+                layout, base + "/"
+            )
             fname, src = rng.choice(pool)
             if rng.random() < 0.5:
                 fname = f"{stem}.frag"
             if kind == "normal" and layout == "onlinetext":
-                put(f"{name}_{pid}_assignsubmission_onlinetext/onlinetext.html",
-                    onlinetext_page(src))
+                put(
+                    f"{name}_{pid}_assignsubmission_onlinetext/onlinetext.html",
+                    onlinetext_page(src),
+                )
             elif kind == "normal":
                 sub = rng.choice(["", "", "lab1/", "lab1/shaders/"]) if layout != "flat" else ""
                 put(folder + sub + fname, src)
@@ -182,8 +259,10 @@ def build(out: Path, *, n: int, exercise: str, seed: int,
                 put(folder + "verzija1.frag", src)
                 put(folder + "verzija2.frag", other + b"// v2\n")
             elif kind == "with-vertex":
-                put(folder + "shader.vert", b"#version 330 core\nin vec3 p;\n"
-                    b"void main() { gl_Position = vec4(p, 1.0); }\n")
+                put(
+                    folder + "shader.vert",
+                    b"#version 330 core\nin vec3 p;\nvoid main() { gl_Position = vec4(p, 1.0); }\n",
+                )
                 put(folder + fname, src)
             elif kind == "zip-slip":
                 put(base + "/../../../../tmp/evil.frag", src)
@@ -192,21 +271,57 @@ def build(out: Path, *, n: int, exercise: str, seed: int,
             elif kind == "nested":
                 put(base + "/a/b/c/d/e/" + fname, src)
             elif kind == "onlinetext-empty":
-                put(f"{name}_{pid}_assignsubmission_onlinetext/onlinetext.html",
-                    b'<!DOCTYPE html><html><head><meta charset="UTF-8"></head><body></body>'
-                    b"</html>")
+                put(
+                    f"{name}_{pid}_assignsubmission_onlinetext/onlinetext.html",
+                    b'<!DOCTYPE html><html><head><meta charset="UTF-8"></head><body></body></html>',
+                )
             counts[kind] = counts.get(kind, 0) + 1
-            rows.append([f"Participant {pid}", name, f"{pid}@fer.hr", "Submitted for grading",
-                         "", "10.00", "Yes", "Monday, 2 December 2024, 10:15 AM", "-", ""])
+            rows.append(
+                [
+                    f"Participant {pid}",
+                    name,
+                    f"{pid}@fer.hr",
+                    "Submitted for grading",
+                    "",
+                    "10.00",
+                    "Yes",
+                    "Monday, 2 December 2024, 10:15 AM",
+                    "-",
+                    "",
+                ]
+            )
         # A participant with no submission at all: in the worksheet, not in the zip.
-        rows.append(["Participant 99999999", "Nema Predaje", "x@fer.hr", "No submission", "",
-                     "10.00", "Yes", "-", "-", ""])
+        rows.append(
+            [
+                "Participant 99999999",
+                "Nema Predaje",
+                "x@fer.hr",
+                "No submission",
+                "",
+                "10.00",
+                "Yes",
+                "-",
+                "-",
+                "",
+            ]
+        )
     if worksheet is not None:
         buf = io.StringIO()
         w = csv.writer(buf, lineterminator="\n")
-        w.writerow(["Identifier", "Full name", "Email address", "Status", "Grade",
-                    "Maximum Grade", "Grade can be changed", "Last modified (submission)",
-                    "Last modified (grade)", "Feedback comments"])
+        w.writerow(
+            [
+                "Identifier",
+                "Full name",
+                "Email address",
+                "Status",
+                "Grade",
+                "Maximum Grade",
+                "Grade can be changed",
+                "Last modified (submission)",
+                "Last modified (grade)",
+                "Feedback comments",
+            ]
+        )
         w.writerows(rows)
         worksheet.write_text(buf.getvalue(), encoding="utf-8")
     return counts
@@ -216,16 +331,20 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, default=Path("moodle-300.zip"))
     ap.add_argument("--n", type=int, default=300)
-    ap.add_argument("--exercise", default="normal-mapping",
-                    choices=["normal-mapping", "shadow-mapping"])
+    ap.add_argument(
+        "--exercise", default="normal-mapping", choices=["normal-mapping", "shadow-mapping"]
+    )
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--worksheet", type=Path, default=None)
     args = ap.parse_args()
-    counts = build(args.out, n=args.n, exercise=args.exercise, seed=args.seed,
-                   worksheet=args.worksheet)
+    counts = build(
+        args.out, n=args.n, exercise=args.exercise, seed=args.seed, worksheet=args.worksheet
+    )
     size = args.out.stat().st_size
-    print(f"{args.out}: {args.n} students, {size / 1e6:.1f} MB; "
-          + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
+    print(
+        f"{args.out}: {args.n} students, {size / 1e6:.1f} MB; "
+        + ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
+    )
 
 
 if __name__ == "__main__":

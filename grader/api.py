@@ -136,7 +136,7 @@ def _render_child(
         name=name, text=text, language=language, sha256=hashlib.sha256(text.encode()).hexdigest()
     )
     scene = load_scene(exercise)
-    ctx = gl.create_context()
+    ctx = gl.shared_context()
     renderer = Renderer(ctx, scene, size=size)
     try:
         prepared = prepare(sub, exercise=exercise, entry=entry)
@@ -158,7 +158,6 @@ def _render_child(
     sheet = folder / f"{stem}_sheet.png"
     sheet.write_bytes(images.to_png_bytes(images.contact_sheet(imgs)))
     renderer.release()
-    ctx.release()
     return {"files": files, "sheet": str(sheet), "seconds": time.perf_counter() - start}
 
 
@@ -195,44 +194,82 @@ def check(
         sub = load(data=data, name=path.name, language=language)
     except SubmissionError as exc:
         if exercise is None:
-            raise UsageError(f"{exc}; and without --exercise there is nothing to grade it against") from None
+            raise UsageError(
+                f"{exc}; and without --exercise there is nothing to grade it against"
+            ) from None
         ex = resolve_exercise(exercise, Submission(path.name, "", "glsl", ""))
-        report = engine.failure_report(exercise=ex, submission=name, status="invalid_input",
-                                       message=str(exc), rubric=load_rubric(ex, rubric))
+        report = engine.failure_report(
+            exercise=ex,
+            submission=name,
+            status="invalid_input",
+            message=str(exc),
+            rubric=load_rubric(ex, rubric),
+        )
         if html is not None:
             html_writer.write(html, report)
         return report
     ex = resolve_exercise(exercise, sub)
-    rules = load_rubric(ex, rubric)  # a broken rubric is our caller's error: exit 2, before any work
+    rules = load_rubric(
+        ex, rubric
+    )  # a broken rubric is our caller's error: exit 2, before any work
     try:
         report = worker.run_in_child(
             _check_child,
-            {"data": data, "name": name, "exercise": ex, "size": size, "rubric": rubric,
-             "html": str(html) if html else None, "language": language, "entry": entry},
+            {
+                "data": data,
+                "name": name,
+                "exercise": ex,
+                "size": size,
+                "rubric": rubric,
+                "html": str(html) if html else None,
+                "language": language,
+                "entry": entry,
+            },
             timeout=timeout,
         )
     except worker.ChildTimeout:
         report = engine.failure_report(
-            exercise=ex, submission=name, status="timeout", rubric=rules,
-            message=f"grading took longer than {timeout:g} s: the shader is too slow (long loops?)")
+            exercise=ex,
+            submission=name,
+            status="timeout",
+            rubric=rules,
+            message=f"grading took longer than {timeout:g} s: the shader is too slow (long loops?)",
+        )
     except worker.ChildFailed as exc:
-        report = engine.failure_report(exercise=ex, submission=name, status="internal_error",
-                                       message=f"the grader failed on this file: {exc}", rubric=rules)
+        report = engine.failure_report(
+            exercise=ex,
+            submission=name,
+            status="internal_error",
+            message=f"the grader failed on this file: {exc}",
+            rubric=rules,
+        )
     if report["status"] in ("timeout", "internal_error") and html is not None:
         html_writer.write(html, report)
     return report
 
 
 def _check_child(
-    *, data: bytes, name: str, exercise: str, size: int | None, rubric: Path | None,
-    html: str | None, language: str | None, entry: str | None,
+    *,
+    data: bytes,
+    name: str,
+    exercise: str,
+    size: int | None,
+    rubric: Path | None,
+    html: str | None,
+    language: str | None,
+    entry: str | None,
 ) -> dict[str, Any]:
     from grader.engine import Grader
 
     grader = Grader(exercise=exercise, size=size, rubric=rubric)
     try:
-        return grader.grade(source=data, submission=name, html=Path(html) if html else None,
-                            language=language, entry=entry)
+        return grader.grade(
+            source=data,
+            submission=name,
+            html=Path(html) if html else None,
+            language=language,
+            entry=entry,
+        )
     finally:
         grader.close()
 

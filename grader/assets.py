@@ -75,8 +75,12 @@ def _dots(size: int, rng: np.random.Generator, count: int, r_lo: float, r_hi: fl
     wrap-around distances so spots on an edge continue on the opposite one."""
     out = np.zeros((size, size))
     reach = int(np.ceil(r_hi)) + 1
-    for cy, cx, r in zip(rng.uniform(0, size, count), rng.uniform(0, size, count),
-                         rng.uniform(r_lo, r_hi, count), strict=True):
+    for cy, cx, r in zip(
+        rng.uniform(0, size, count),
+        rng.uniform(0, size, count),
+        rng.uniform(r_lo, r_hi, count),
+        strict=True,
+    ):
         iy = np.arange(int(cy) - reach, int(cy) + reach + 1)
         ix = np.arange(int(cx) - reach, int(cx) + reach + 1)
         d = np.hypot((iy + 0.5 - cy)[:, None], (ix + 0.5 - cx)[None, :]) / r
@@ -154,8 +158,9 @@ def albedo(h: npt.ArrayLike, *, seed: int = 7) -> FloatArray:
     brick, _, _, _ = _brick_layout(size)
     n_bricks = BRICK_ROWS * BRICKS_PER_ROW
 
-    palette = np.array([[0.62, 0.24, 0.16], [0.52, 0.20, 0.14], [0.70, 0.33, 0.20],
-                        [0.42, 0.18, 0.13]])
+    palette = np.array(
+        [[0.62, 0.24, 0.16], [0.52, 0.20, 0.14], [0.70, 0.33, 0.20], [0.42, 0.18, 0.13]]
+    )
     pick = rng.integers(0, len(palette), n_bricks)
     mix = rng.uniform(0.0, 0.35, n_bricks)
     other = palette[rng.integers(0, len(palette), n_bricks)]
@@ -279,8 +284,13 @@ def load_png(path: str | Path, *, size: int | tuple[int, int] | None = None) -> 
                 data = np.asarray(conv).astype(np.float64) / 255.0
     except FileNotFoundError:
         raise
-    except (UnidentifiedImageError, Image.DecompressionBombError, OSError, SyntaxError,
-            ValueError) as exc:
+    except (
+        UnidentifiedImageError,
+        Image.DecompressionBombError,
+        OSError,
+        SyntaxError,
+        ValueError,
+    ) as exc:
         raise ValueError(f"{p}: not a readable PNG file ({exc})") from exc
     if fmt != "PNG":
         raise ValueError(f"{p}: not a PNG file (it is {fmt or 'of unknown format'})")

@@ -11,7 +11,6 @@ import os
 import sys
 import traceback
 from pathlib import Path
-from typing import Any
 
 import click
 
@@ -115,26 +114,64 @@ _CHECK = api.defaults(api.check)
 @main.command()
 @click.argument("file", type=click.Path(path_type=Path))
 @click.option("--exercise", type=EXERCISE, help="Exercise id; guessed from the file when omitted.")
-@click.option("--format", "fmt", type=click.Choice(["text", "json", "gradescope"]), default="text",
-              show_default=True, help="What to print on stdout.")
-@click.option("--html", type=click.Path(path_type=Path, dir_okay=False),
-              help="Also write a self-contained HTML report with pictures.")
-@click.option("--rubric", type=click.Path(path_type=Path, dir_okay=False, exists=True),
-              help="A rubric YAML to use instead of the exercise's own.")
-@click.option("--size", type=click.IntRange(32, 1024), default=None,
-              help="Render size in pixels (default: the grader's calibrated size).")
-@click.option("--timeout", type=click.FloatRange(0.1, 3600), default=_CHECK["timeout"],
-              show_default=True, help="Seconds before a submission counts as too slow.")
+@click.option(
+    "--format",
+    "fmt",
+    type=click.Choice(["text", "json", "gradescope"]),
+    default="text",
+    show_default=True,
+    help="What to print on stdout.",
+)
+@click.option(
+    "--html",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="Also write a self-contained HTML report with pictures.",
+)
+@click.option(
+    "--rubric",
+    type=click.Path(path_type=Path, dir_okay=False, exists=True),
+    help="A rubric YAML to use instead of the exercise's own.",
+)
+@click.option(
+    "--size",
+    type=click.IntRange(32, 1024),
+    default=None,
+    help="Render size in pixels (default: the grader's calibrated size).",
+)
+@click.option(
+    "--timeout",
+    type=click.FloatRange(0.1, 3600),
+    default=_CHECK["timeout"],
+    show_default=True,
+    help="Seconds before a submission counts as too slow.",
+)
 @click.option("--language", type=click.Choice(["glsl", "hlsl"]), help="Override detection.")
 @click.option("--entry", help="HLSL entry point (default: from the technique, else main/PS).")
 @click.pass_context
-def check(ctx: click.Context, file: Path, exercise: str | None, fmt: str, html: Path | None,
-          rubric: Path | None, size: int | None, timeout: float, language: str | None,
-          entry: str | None) -> None:
+def check(
+    ctx: click.Context,
+    file: Path,
+    exercise: str | None,
+    fmt: str,
+    html: Path | None,
+    rubric: Path | None,
+    size: int | None,
+    timeout: float,
+    language: str | None,
+    entry: str | None,
+) -> None:
     """Grade FILE: a score, what is wrong and how to fix it. Exit 0 passed, 1 not passed."""
     try:
-        report = api.check(path=file, exercise=exercise, size=size, rubric=rubric,
-                           timeout=timeout, html=html, language=language, entry=entry)
+        report = api.check(
+            path=file,
+            exercise=exercise,
+            size=size,
+            rubric=rubric,
+            timeout=timeout,
+            html=html,
+            language=language,
+            entry=entry,
+        )
     except Exception as exc:
         _fail(ctx, exc)
         return
@@ -168,4 +205,3 @@ def run(argv: list[str] | None = None) -> int:
 
 if __name__ == "__main__":  # pragma: no cover
     sys.exit(main())
-

@@ -28,7 +28,10 @@ from grader.submission import Submission, SubmissionError, load
 SCHEMA_VERSION = 1
 DEFAULT_SIZE = 192
 DIAGNOSIS_SIZE = 64
-DIAGNOSIS_VARIANTS = {"normal-mapping": ("full", "diffuse", "specular"), "shadow-mapping": ("full",)}
+DIAGNOSIS_VARIANTS = {
+    "normal-mapping": ("full", "diffuse", "specular"),
+    "shadow-mapping": ("full",),
+}
 STATUSES = ("graded", "compile_error", "timeout", "invalid_input", "internal_error")
 
 
@@ -37,7 +40,7 @@ def reference_files(exercise: str) -> dict[str, Path]:
     stem = exercise.replace("-", "_")
     found = {}
     for f in sorted(paths.REFERENCES.glob(f"{stem}*.frag")):
-        name = f.stem[len(stem):].strip("_") or "lab"
+        name = f.stem[len(stem) :].strip("_") or "lab"
         found[name] = f
     return found
 
@@ -59,36 +62,63 @@ def interface_names(scene: Scene) -> frozenset[str]:
 class Grader:
     """Grades submissions of one exercise in this process (one GL context, cached references)."""
 
-    def __init__(self, *, exercise: str, size: int | None = None, rubric: Path | None = None) -> None:
+    def __init__(
+        self, *, exercise: str, size: int | None = None, rubric: Path | None = None
+    ) -> None:
         self.exercise = exercise
         self.size = size or DEFAULT_SIZE
         self.scene = load_scene(exercise)
         self.rubric: Rubric = load_rubric(exercise, rubric)
         self.mistakes = load_mistakes(exercise)
-        self.ctx = gl.create_context()
+        self.ctx = gl.shared_context()
         self.info = gl.renderer_info(self.ctx)
         self.renderer = Renderer(self.ctx, self.scene, size=self.size)
         self._diag: Renderer | None = None
         self._fixed: dict[str, Any] | None = None
         self.cache_key = hashlib.sha256(
-            "|".join([__version__, self.scene.digest, self.rubric.digest, str(self.size),
-                      self.info["renderer"], self.info["version"]]).encode()
+            "|".join(
+                [
+                    __version__,
+                    self.scene.digest,
+                    self.rubric.digest,
+                    str(self.size),
+                    self.info["renderer"],
+                    self.info["version"],
+                ]
+            ).encode()
         ).hexdigest()[:20]
 
     # -- rendering ------------------------------------------------------------------------
 
-    def _render_set(self, r: Renderer, prog: Program, *, d3d: bool = False,
-                    variants: tuple[str, ...] | None = None, stress: bool = True) -> RenderSet:
+    def _render_set(
+        self,
+        r: Renderer,
+        prog: Program,
+        *,
+        d3d: bool = False,
+        variants: tuple[str, ...] | None = None,
+        stress: bool = True,
+    ) -> RenderSet:
         out = RenderSet()
         for pose in self.scene.select("canonical"):
             for v in variants or tuple(self.scene.variants):
-                out[(v, pose.name)] = r.render(prog, pose, overrides=self.scene.variants[v], d3d=d3d,
-                                               empty_shadow=v in self.scene.empty_shadow)
+                out[(v, pose.name)] = r.render(
+                    prog,
+                    pose,
+                    overrides=self.scene.variants[v],
+                    d3d=d3d,
+                    empty_shadow=v in self.scene.empty_shadow,
+                )
         if stress:
             for pose in self.scene.select("stress"):
                 for v in self.scene.stress_variants:
-                    out[(v, pose.name)] = r.render(prog, pose, overrides=self.scene.variants[v], d3d=d3d,
-                                                   empty_shadow=v in self.scene.empty_shadow)
+                    out[(v, pose.name)] = r.render(
+                        prog,
+                        pose,
+                        overrides=self.scene.variants[v],
+                        d3d=d3d,
+                        empty_shadow=v in self.scene.empty_shadow,
+                    )
         return out
 
     def _compile_file(self, r: Renderer, path: Path) -> Program:
@@ -118,29 +148,45 @@ class Grader:
             sets: dict[str, RenderSet] = {}
             for name, f in reference_files(self.exercise).items():
                 prog = self._compile_file(r, f)
-                sets[f"reference:{name}"] = self._render_set(r, prog, variants=variants, stress=False)
+                sets[f"reference:{name}"] = self._render_set(
+                    r, prog, variants=variants, stress=False
+                )
                 r.release_program(prog)
             for m in self.mistakes:
                 prog = r.program(m.source)
                 sets[m.id] = self._render_set(r, prog, variants=variants, stress=False)
                 r.release_program(prog)
-            cover = {p.name: r.render(r.analysis_program(), p)[..., 3] > 0.5
-                     for p in self.scene.select("canonical")}
+            cover = {
+                p.name: r.render(r.analysis_program(), p)[..., 3] > 0.5
+                for p in self.scene.select("canonical")
+            }
             fixed["diag"] = {"sets": sets, "cover": cover}
         return dict(fixed["diag"])
 
     # -- grading --------------------------------------------------------------------------
 
-    def grade(self, *, source: bytes, submission: str, html: Path | None = None,
-              language: str | None = None, entry: str | None = None) -> dict[str, Any]:
+    def grade(
+        self,
+        *,
+        source: bytes,
+        submission: str,
+        html: Path | None = None,
+        language: str | None = None,
+        entry: str | None = None,
+    ) -> dict[str, Any]:
         """The SPEC §3 report of one file's bytes; never raises for the student's fault."""
         timings: dict[str, float] = {}
         start = time.perf_counter()
         try:
             sub = load(data=source, name=submission, language=language)
         except SubmissionError as exc:
-            return failure_report(exercise=self.exercise, submission=submission,
-                                  status="invalid_input", message=str(exc), rubric=self.rubric)
+            return failure_report(
+                exercise=self.exercise,
+                submission=submission,
+                status="invalid_input",
+                message=str(exc),
+                rubric=self.rubric,
+            )
         try:
             prepared = prepare(sub, exercise=self.exercise, entry=entry)
             timings["translate"] = prepared.translate_seconds
@@ -148,27 +194,45 @@ class Grader:
             try:
                 prog = self.renderer.program(prepared.glsl)
             except ShaderBuildError as exc:
-                msgs = parse_driver_log(exc.log, prepared.glsl if sub.language == "hlsl" else sub.text)
-                raise CompileFailure(msgs, compile_hint(sub.text, msgs, known_names=interface_names(self.scene))) from None
+                msgs = parse_driver_log(
+                    exc.log, prepared.glsl if sub.language == "hlsl" else sub.text
+                )
+                raise CompileFailure(
+                    msgs, compile_hint(sub.text, msgs, known_names=interface_names(self.scene))
+                ) from None
             timings["compile"] = time.perf_counter() - t
             fixed = self.fixed()
             t = time.perf_counter()
             try:
                 student = self._render_set(self.renderer, prog, d3d=prepared.d3d)
             except ShaderBuildError as exc:
-                raise CompileFailure([Message(None, exc.log)], "Declare each uniform with the type SPEC §2 gives it.") from None
+                raise CompileFailure(
+                    [Message(None, exc.log)], "Declare each uniform with the type SPEC §2 gives it."
+                ) from None
             finally:
                 self.renderer.release_program(prog)
             timings["render"] = time.perf_counter() - t
         except CompileFailure as exc:
-            report = compile_error_report(exercise=self.exercise, submission=submission,
-                                          failure=exc, rubric=self.rubric, sub=sub)
+            report = compile_error_report(
+                exercise=self.exercise,
+                submission=submission,
+                failure=exc,
+                rubric=self.rubric,
+                sub=sub,
+            )
             report["renderer"] = self.info
             return report
         t = time.perf_counter()
-        ev = Evidence(self.exercise, self.scene, self.scene.select("canonical"),
-                      self.scene.select("stress"), student, fixed["refs"], fixed["template"],
-                      fixed["gbuffer"])
+        ev = Evidence(
+            self.exercise,
+            self.scene,
+            self.scene.select("canonical"),
+            self.scene.select("stress"),
+            student,
+            fixed["refs"],
+            fixed["template"],
+            fixed["gbuffer"],
+        )
         results = run_checks(ev, self.rubric)
         timings["analysis"] = time.perf_counter() - t
         diagnoses: list[dict[str, Any]] = []
@@ -177,8 +241,14 @@ class Grader:
             t = time.perf_counter()
             diagnoses = self.diagnose(prepared, failed, sub)
             timings["diagnosis"] = time.perf_counter() - t
-        report = graded_report(exercise=self.exercise, submission=submission, results=results,
-                               rubric=self.rubric, sub=sub, prepared=prepared)
+        report = graded_report(
+            exercise=self.exercise,
+            submission=submission,
+            results=results,
+            rubric=self.rubric,
+            sub=sub,
+            prepared=prepared,
+        )
         report["diagnoses"] = diagnoses
         report["renderer"] = self.info
         report["size"] = self.size
@@ -192,21 +262,34 @@ class Grader:
         report["timings"] = {k: round(v, 4) for k, v in timings.items()}
         return report
 
-    def diagnose(self, prepared: Prepared, failed: set[str], sub: Submission) -> list[dict[str, Any]]:
+    def diagnose(
+        self, prepared: Prepared, failed: set[str], sub: Submission
+    ) -> list[dict[str, Any]]:
         """Known mistakes the student's renders are closer to than to any reference."""
         diag = self._diagnosis_renders()
         assert self._diag is not None
         prog = self._diag.program(prepared.glsl)
         try:
-            student = self._render_set(self._diag, prog, d3d=prepared.d3d,
-                                       variants=DIAGNOSIS_VARIANTS[self.exercise], stress=False)
+            student = self._render_set(
+                self._diag,
+                prog,
+                d3d=prepared.d3d,
+                variants=DIAGNOSIS_VARIANTS[self.exercise],
+                stress=False,
+            )
         finally:
             self._diag.release_program(prog)
         cover = diag["cover"]
 
         def distance(other: RenderSet) -> float:
-            return float(np.mean([metrics.masked_mean(metrics.abs_diff(img, other[key]), cover[key[1]])
-                                  for key, img in student.items()]))
+            return float(
+                np.mean(
+                    [
+                        metrics.masked_mean(metrics.abs_diff(img, other[key]), cover[key[1]])
+                        for key, img in student.items()
+                    ]
+                )
+            )
 
         d_ref = min(distance(s) for n, s in diag["sets"].items() if n.startswith("reference:"))
         by_id = {m.id: m for m in self.mistakes}
@@ -225,18 +308,22 @@ class Grader:
             return []
         best = found[0][0]
         return [
-            {"id": m.id, "title": m.title,
-             "hint": (m.hint_hlsl or m.hint) if sub.language == "hlsl" else m.hint,
-             "checks": list(m.checks), "distance": round(d, 5),
-             "reference_distance": round(d_ref, 5)}
-            for d, m in found if d <= 1.25 * best + 1e-6
+            {
+                "id": m.id,
+                "title": m.title,
+                "hint": (m.hint_hlsl or m.hint) if sub.language == "hlsl" else m.hint,
+                "checks": list(m.checks),
+                "distance": round(d, 5),
+                "reference_distance": round(d_ref, 5),
+            }
+            for d, m in found
+            if d <= 1.25 * best + 1e-6
         ][:3]
 
     def close(self) -> None:
         if self._diag is not None:
             self._diag.release()
         self.renderer.release()
-        self.ctx.release()
 
 
 def run_checks(ev: Evidence, rubric: Rubric) -> list[dict[str, Any]]:
@@ -245,20 +332,28 @@ def run_checks(ev: Evidence, rubric: Rubric) -> list[dict[str, Any]]:
         module = checks.get(cid)
         rule = rubric.rule(cid)
         try:
-            m: Measure = module.measure(ev, rule.params)
+            m: Measure = module.measure(ev, {**rule.params, "pass": rule.pass_at})
         except Exception as exc:  # a bug of ours in one check must not lose the other verdicts
             m = Measure(float("nan"), f"internal error in this check: {type(exc).__name__}: {exc}")
         value = m.value if np.isfinite(m.value) else (0.0 if module.HIGHER_IS_BETTER else 1e6)
         passed = rule.passes(value, higher_is_better=module.HIGHER_IS_BETTER)
         score = rule.points(value, higher_is_better=module.HIGHER_IS_BETTER)
-        out.append({
-            "id": cid, "title": module.TITLE, "passed": bool(passed), "score": score,
-            "max_score": rule.weight, "message": m.message,
-            "hint": "" if passed else (m.hint or module.HINT),
-            "value": round(float(value), 6), "threshold": rule.pass_at,
-            "direction": "higher" if module.HIGHER_IS_BETTER else "lower",
-            "required": rule.required, "metrics": m.metrics,
-        })
+        out.append(
+            {
+                "id": cid,
+                "title": module.TITLE,
+                "passed": bool(passed),
+                "score": score,
+                "max_score": rule.weight,
+                "message": m.message,
+                "hint": "" if passed else (m.hint or module.HINT),
+                "value": round(float(value), 6),
+                "threshold": rule.pass_at,
+                "direction": "higher" if module.HIGHER_IS_BETTER else "lower",
+                "required": rule.required,
+                "metrics": m.metrics,
+            }
+        )
     return out
 
 
@@ -269,45 +364,85 @@ def _total(results: list[dict[str, Any]], rubric: Rubric) -> tuple[float, bool]:
 
 
 def _base(exercise: str, submission: str, status: str, rubric: Rubric) -> dict[str, Any]:
-    return {"schema_version": SCHEMA_VERSION, "exercise": exercise, "submission": submission,
-            "status": status, "passed": False, "score": 0.0, "max_score": rubric.max_score,
-            "pass_mark": rubric.pass_mark, "grader_version": __version__}
+    return {
+        "schema_version": SCHEMA_VERSION,
+        "exercise": exercise,
+        "submission": submission,
+        "status": status,
+        "passed": False,
+        "score": 0.0,
+        "max_score": rubric.max_score,
+        "pass_mark": rubric.pass_mark,
+        "grader_version": __version__,
+    }
 
 
-def graded_report(*, exercise: str, submission: str, results: list[dict[str, Any]],
-                  rubric: Rubric, sub: Submission, prepared: Prepared) -> dict[str, Any]:
+def graded_report(
+    *,
+    exercise: str,
+    submission: str,
+    results: list[dict[str, Any]],
+    rubric: Rubric,
+    sub: Submission,
+    prepared: Prepared,
+) -> dict[str, Any]:
     report = _base(exercise, submission, "graded", rubric)
     score, passed = _total(results, rubric)
-    report.update(score=score, passed=passed, checks=results, language=sub.language,
-                  warnings=list(prepared.warnings), sha256=sub.sha256)
+    report.update(
+        score=score,
+        passed=passed,
+        checks=results,
+        language=sub.language,
+        warnings=list(prepared.warnings),
+        sha256=sub.sha256,
+    )
     return report
 
 
-def _zero_checks(exercise: str, rubric: Rubric, first: dict[str, Any] | None = None) -> list[dict[str, Any]]:
+def _zero_checks(
+    exercise: str, rubric: Rubric, first: dict[str, Any] | None = None
+) -> list[dict[str, Any]]:
     out = []
     for cid in checks.ids(exercise):
         module = checks.get(cid)
         rule = rubric.rule(cid)
-        out.append({"id": cid, "title": module.TITLE, "passed": False, "score": 0.0,
-                    "max_score": rule.weight, "message": "not graded", "hint": "",
-                    "required": rule.required})
+        out.append(
+            {
+                "id": cid,
+                "title": module.TITLE,
+                "passed": False,
+                "score": 0.0,
+                "max_score": rule.weight,
+                "message": "not graded",
+                "hint": "",
+                "required": rule.required,
+            }
+        )
     if first is not None:
         out[0].update(first)
     return out
 
 
-def compile_error_report(*, exercise: str, submission: str, failure: CompileFailure,
-                         rubric: Rubric, sub: Submission) -> dict[str, Any]:
+def compile_error_report(
+    *, exercise: str, submission: str, failure: CompileFailure, rubric: Rubric, sub: Submission
+) -> dict[str, Any]:
     report = _base(exercise, submission, "compile_error", rubric)
     first = failure.messages[0]
     where = f"line {first.line}: " if first.line else ""
     report.update(
-        checks=_zero_checks(exercise, rubric, {
-            "message": f"does not compile: {where}{first.text}"
-                       + (f" (in: {first.source_line})" if first.source_line else ""),
-            "hint": failure.hint or checks.get("compiles").HINT}),
+        checks=_zero_checks(
+            exercise,
+            rubric,
+            {
+                "message": f"does not compile: {where}{first.text}"
+                + (f" (in: {first.source_line})" if first.source_line else ""),
+                "hint": failure.hint or checks.get("compiles").HINT,
+            },
+        ),
         compile_errors=[m.as_dict() for m in failure.messages],
-        language=sub.language, warnings=list(sub.warnings), sha256=sub.sha256,
+        language=sub.language,
+        warnings=list(sub.warnings),
+        sha256=sub.sha256,
         message=f"{submission}: {where}{first.text}",
     )
     for c in report["checks"][1:]:
@@ -315,8 +450,9 @@ def compile_error_report(*, exercise: str, submission: str, failure: CompileFail
     return report
 
 
-def failure_report(*, exercise: str, submission: str, status: str, message: str,
-                   rubric: Rubric | None = None) -> dict[str, Any]:
+def failure_report(
+    *, exercise: str, submission: str, status: str, message: str, rubric: Rubric | None = None
+) -> dict[str, Any]:
     """A SPEC §3 report for timeout / invalid_input / internal_error: every check failed, 0 points."""
     if status not in STATUSES[2:]:
         raise ValueError(f"failure_report is for {STATUSES[2:]}, not {status!r}")
@@ -333,22 +469,21 @@ def pictures(ev: Evidence) -> list[dict[str, Any]]:
     """Per canonical pose: reference, student and difference heat map as PNG bytes (for HTML)."""
     from grader import images
 
-    best = _best_reference(ev)
+    best = checks.closest_reference(ev)
     out = []
     for pose in ev.canonical:
         s, r = ev.student.at("full", pose), ev.refs[best].at("full", pose)
         diff = metrics.abs_diff(s, r)
-        out.append({"pose": pose.name, "reference": images.to_png_bytes(r),
-                    "student": images.to_png_bytes(s), "difference": images.to_png_bytes(images.heat(diff)),
-                    "max_difference": round(float(diff.max()), 4)})
+        out.append(
+            {
+                "pose": pose.name,
+                "reference": images.to_png_bytes(r, compress_level=1),
+                "student": images.to_png_bytes(s, compress_level=1),
+                "difference": images.to_png_bytes(images.heat(diff), compress_level=1),
+                "max_difference": round(float(diff.max()), 4),
+            }
+        )
     return out
 
 
-def _best_reference(ev: Evidence) -> str:
-    def err(name: str) -> float:
-        return float(np.mean([metrics.abs_diff(ev.student.at("full", p), ev.refs[name].at("full", p)).mean()
-                              for p in ev.canonical]))
-    return min(ev.refs, key=err)
-
-
-__all__ = ["DEFAULT_SIZE", "Grader", "failure_report", "Pose"]
+__all__ = ["DEFAULT_SIZE", "Grader", "Pose", "failure_report"]

@@ -60,6 +60,21 @@ def create_context() -> Any:
     return ctx
 
 
+_shared: Any = None
+
+
+def shared_context() -> Any:
+    """This process's one GL context, created on first use.
+
+    One per process on purpose: with two, whichever was made current last receives every call,
+    and renders of the other come out wrong without any error.
+    """
+    global _shared
+    if _shared is None:
+        _shared = create_context()
+    return _shared
+
+
 def renderer_info(ctx: Any) -> dict[str, str]:
     """What rendered the images: part of every report and of every cache key."""
     info = ctx.info

@@ -7,7 +7,7 @@ import io
 import numpy as np
 
 
-def to_png_bytes(img: np.ndarray) -> bytes:
+def to_png_bytes(img: np.ndarray, *, compress_level: int = 6) -> bytes:
     """Clamp a linear float image to [0, 1] and encode it as 8-bit PNG; NaN shows as magenta."""
     from PIL import Image
 
@@ -16,7 +16,9 @@ def to_png_bytes(img: np.ndarray) -> bytes:
     out = np.clip(np.nan_to_num(rgb, nan=0.0, posinf=1.0, neginf=0.0), 0.0, 1.0)
     out[bad] = (1.0, 0.0, 1.0)
     buf = io.BytesIO()
-    Image.fromarray((out * 255.0 + 0.5).astype(np.uint8), "RGB").save(buf, format="PNG")
+    Image.fromarray((out * 255.0 + 0.5).astype(np.uint8), "RGB").save(
+        buf, format="PNG", compress_level=compress_level
+    )
     return buf.getvalue()
 
 

@@ -12,8 +12,12 @@ LUMA = np.array([0.2126, 0.7152, 0.0722], np.float32)
 
 
 def finite(img: np.ndarray) -> np.ndarray:
-    """NaN and Inf replaced: NaN -> 0, +Inf -> 1, -Inf -> 0 (for measures; finiteness is its own check)."""
-    return np.nan_to_num(np.asarray(img, np.float32), nan=0.0, posinf=1.0, neginf=0.0)
+    """NaN and Inf replaced: NaN -> 0, +Inf -> 1, -Inf -> 0 (for measures; finiteness is its own
+    check). Returns the input itself when it is already finite float32 (the common case)."""
+    x = np.asarray(img, np.float32)
+    if np.isfinite(x).all():
+        return x
+    return np.nan_to_num(x, nan=0.0, posinf=1.0, neginf=0.0)
 
 
 def luminance(img: np.ndarray) -> np.ndarray:
@@ -88,23 +92,30 @@ def _filter(img: np.ndarray, k: np.ndarray) -> np.ndarray:
 
 
 def ssim(
-    a: np.ndarray, b: np.ndarray, *, data_range: float = 1.0, sigma: float = 1.5,
-    truncate: float = 3.5, mask: np.ndarray | None = None,
+    a: np.ndarray,
+    b: np.ndarray,
+    *,
+    data_range: float = 1.0,
+    sigma: float = 1.5,
+    truncate: float = 3.5,
+    mask: np.ndarray | None = None,
+    precise: bool = False,
 ) -> float:
     """Mean SSIM of two single-channel images (Wang et al. 2004), as scikit-image computes it
     with ``gaussian_weights=True, sigma=1.5, use_sample_covariance=False``.
 
     Written out because skimage takes ~130 ms at 512² through generic filters; this matches it to
-    1e-6 (tests/test_metrics.py). With ``mask``, the mean is over the masked pixels only.
+    1e-6 (tests/test_metrics.py): to 1e-9 with ``precise`` (float64), to ~1e-6 in float32, which
+    is twice as fast. With ``mask``, the mean is over the masked pixels only.
 
     References: Z. Wang, A. C. Bovik, H. R. Sheikh, E. P. Simoncelli, "Image quality assessment:
     from error visibility to structural similarity", IEEE TIP 13(4), 2004.
     """
-    x = finite(a).astype(np.float64)
-    y = finite(b).astype(np.float64)
+    x = finite(a).astype(np.float64 if precise else np.float32)
+    y = finite(b).astype(x.dtype)
     if x.shape != y.shape or x.ndim != 2:
         raise ValueError(f"ssim needs two 2-D images of one shape, got {x.shape} and {y.shape}")
-    k = _gaussian_kernel(sigma, truncate)
+    k = _gaussian_kernel(sigma, truncate).astype(x.dtype)
     pad = len(k) // 2
     if min(x.shape) <= 2 * pad:
         raise ValueError(f"images of {x.shape} are too small for an SSIM window of {len(k)}")

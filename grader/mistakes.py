@@ -60,14 +60,26 @@ def load_mistakes(exercise: str, folder: Path | None = None) -> tuple[Mistake, .
                 raise ConfigError(f"{f}: header: '// {key}:' is missing")
         unknown = set(h) - set(FIELDS) - set(OPTIONAL)
         if unknown:
-            raise ConfigError(f"{f}: header: unknown key {sorted(unknown)[0]!r} (known: "
-                              f"{', '.join(FIELDS + OPTIONAL)})")
+            raise ConfigError(
+                f"{f}: header: unknown key {sorted(unknown)[0]!r} (known: "
+                f"{', '.join(FIELDS + OPTIONAL)})"
+            )
         ids = tuple(c.strip() for c in h["checks"].split(",") if c.strip())
         bad = [c for c in ids if c not in known]
         if bad:
             raise ConfigError(f"{f}: header: checks: unknown check {bad[0]!r}")
-        out.append(Mistake(h["mistake"], h["title"], h["hint"], ids, text, f,
-                           h.get("hint_hlsl", ""), h.get("language", "")))
+        out.append(
+            Mistake(
+                h["mistake"],
+                h["title"],
+                h["hint"],
+                ids,
+                text,
+                f,
+                h.get("hint_hlsl", ""),
+                h.get("language", ""),
+            )
+        )
     names = [m.id for m in out]
     dup = {n for n in names if names.count(n) > 1}
     if dup:

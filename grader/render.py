@@ -227,7 +227,8 @@ class Renderer:
         pose: Pose,
         *,
         overrides: dict[str, UniformValue] | None = None,
-        d3d: bool = False, empty_shadow: bool = False,
+        d3d: bool = False,
+        empty_shadow: bool = False,
     ) -> np.ndarray:
         """One float image (H, W, 4), top row first, of ``prog`` at ``pose``.
 

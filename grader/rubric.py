@@ -62,7 +62,9 @@ def load_rubric(exercise: str, file: Path | None = None) -> Rubric:
     path = file or paths.SCENES / exercise / "rubric.yaml"
     doc = Node(load_yaml(path), path)
     if doc.text("exercise") != exercise:
-        raise doc.error("exercise", f"this rubric is for {doc.data.get('exercise')!r}, not {exercise!r}")
+        raise doc.error(
+            "exercise", f"this rubric is for {doc.data.get('exercise')!r}, not {exercise!r}"
+        )
     known = checks.ids(exercise)
     node = doc.node("checks")
     rules = []
@@ -77,26 +79,39 @@ def load_rubric(exercise: str, file: Path | None = None) -> Rubric:
             pass_at=sub.num("pass"),
             zero_at=sub.num("zero"),
             required=sub.flag("required", False),
-            params={k: sub.num(k) for k in module.PARAMS if sub.has(k)} | {
-                k: v for k, v in module.PARAMS.items() if not sub.has(k)
-            },
+            params={k: sub.num(k) for k in module.PARAMS if sub.has(k)}
+            | {k: v for k, v in module.PARAMS.items() if not sub.has(k)},
         )
         unknown_params = set(sub.data) - {"weight", "pass", "zero", "required", *module.PARAMS}
         if unknown_params:
-            raise sub.error(sorted(unknown_params)[0], f"unknown key (parameters of {cid}: "
-                            f"{', '.join(module.PARAMS) or 'none'})")
-        better_ok = rule.pass_at >= rule.zero_at if module.HIGHER_IS_BETTER else rule.pass_at <= rule.zero_at
+            raise sub.error(
+                sorted(unknown_params)[0],
+                f"unknown key (parameters of {cid}: {', '.join(module.PARAMS) or 'none'})",
+            )
+        better_ok = (
+            rule.pass_at >= rule.zero_at
+            if module.HIGHER_IS_BETTER
+            else rule.pass_at <= rule.zero_at
+        )
         if not better_ok and rule.pass_at != rule.zero_at:
             direction = "higher" if module.HIGHER_IS_BETTER else "lower"
-            raise sub.error("zero", f"{cid}: {direction} values are better, so 'zero' must be on "
-                            f"the other side of 'pass' ({rule.pass_at})")
+            raise sub.error(
+                "zero",
+                f"{cid}: {direction} values are better, so 'zero' must be on "
+                f"the other side of 'pass' ({rule.pass_at})",
+            )
         rules.append(rule)
     missing = [c for c in known if c not in node.data]
     if missing:
-        raise ConfigError(f"{path}: checks: missing {', '.join(missing)} (every check of SPEC §4 "
-                          "is listed; give it weight 0 to switch it off)")
+        raise ConfigError(
+            f"{path}: checks: missing {', '.join(missing)} (every check of SPEC §4 "
+            "is listed; give it weight 0 to switch it off)"
+        )
     rubric = Rubric(
-        exercise=exercise, file=path, pass_mark=doc.num("pass_mark", lo=0.0), rules=tuple(rules),
+        exercise=exercise,
+        file=path,
+        pass_mark=doc.num("pass_mark", lo=0.0),
+        rules=tuple(rules),
         digest=hashlib.sha256(path.read_bytes()).hexdigest()[:16],
     )
     doc.done()

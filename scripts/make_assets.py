@@ -99,8 +99,10 @@ def check(out_dir: Path) -> list[str]:
             continue
         diff = np.abs(stored - pixels.astype(np.int64))
         if diff.any():
-            problems.append(f"{path}: {int(np.count_nonzero(diff))} values differ "
-                            f"(by up to {int(diff.max())} of {(1 << bits) - 1})")
+            problems.append(
+                f"{path}: {int(np.count_nonzero(diff))} values differ "
+                f"(by up to {int(diff.max())} of {(1 << bits) - 1})"
+            )
     readme = out_dir / "README.md"
     if not readme.exists() or readme.read_text(encoding="utf-8") != README:
         problems.append(f"{readme}: missing or out of date")
@@ -110,10 +112,17 @@ def check(out_dir: Path) -> list[str]:
 def main(argv: list[str] | None = None) -> int:
     """Command line entry: write, or with --check compare; 1 when the check finds changes."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--check", action="store_true",
-                        help="compare the files with a fresh build instead of writing them")
-    parser.add_argument("--dir", type=Path, default=ASSET_DIR,
-                        help=f"asset folder (default: {ASSET_DIR.relative_to(ROOT)})")
+    parser.add_argument(
+        "--check",
+        action="store_true",
+        help="compare the files with a fresh build instead of writing them",
+    )
+    parser.add_argument(
+        "--dir",
+        type=Path,
+        default=ASSET_DIR,
+        help=f"asset folder (default: {ASSET_DIR.relative_to(ROOT)})",
+    )
     args = parser.parse_args(argv)
     if not args.check:
         write(args.dir)

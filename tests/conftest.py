@@ -21,11 +21,10 @@ def pytest_addoption(parser: pytest.Parser) -> None:
 @pytest.fixture(scope="session")
 def gl_ctx() -> Iterator[Any]:
     """The only place tests create a GL context; checks the GL error flag after the session."""
-    ctx = gl.create_context()
+    ctx = gl.shared_context()
     assert ctx.error == "GL_NO_ERROR", f"GL error before any test: {ctx.error}"
     yield ctx
     error = ctx.error
-    ctx.release()
     assert error == "GL_NO_ERROR", f"GL error left by the tests: {error}"
 
 

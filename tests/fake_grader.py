@@ -20,28 +20,57 @@ from pathlib import Path
 from typing import Any
 
 CHECKS = {
-    "normal-mapping": [("compiles", 10), ("finite_output", 10), ("base_lighting", 15),
-                       ("normal_map", 20), ("specular", 15), ("specular_view_dependent", 15),
-                       ("image_match", 15)],
-    "shadow-mapping": [("compiles", 10), ("finite_output", 10), ("spotlight", 10),
-                       ("shadows_present", 15), ("shadow_placement", 20),
-                       ("shadow_ambient_only", 10), ("no_acne", 10), ("image_match", 15)],
+    "normal-mapping": [
+        ("compiles", 10),
+        ("finite_output", 10),
+        ("base_lighting", 15),
+        ("normal_map", 20),
+        ("specular", 15),
+        ("specular_view_dependent", 15),
+        ("image_match", 15),
+    ],
+    "shadow-mapping": [
+        ("compiles", 10),
+        ("finite_output", 10),
+        ("spotlight", 10),
+        ("shadows_present", 15),
+        ("shadow_placement", 20),
+        ("shadow_ambient_only", 10),
+        ("no_acne", 10),
+        ("image_match", 15),
+    ],
 }
 
 
-def _report(exercise: str, submission: str, status: str, fraction: float,
-            message: str) -> dict[str, Any]:
+def _report(
+    exercise: str, submission: str, status: str, fraction: float, message: str
+) -> dict[str, Any]:
     checks = []
     for cid, mx in CHECKS[exercise]:
         ok = fraction >= 1.0 or (status == "graded" and cid in ("compiles", "finite_output"))
         score = mx if ok else round(mx * fraction, 2) if status == "graded" else 0
-        checks.append({"id": cid, "passed": ok, "score": score, "max_score": mx,
-                       "message": "ok" if ok else f"{message} (measured {fraction:.2f})",
-                       "hint": "" if ok else f"look at {cid}"})
+        checks.append(
+            {
+                "id": cid,
+                "passed": ok,
+                "score": score,
+                "max_score": mx,
+                "message": "ok" if ok else f"{message} (measured {fraction:.2f})",
+                "hint": "" if ok else f"look at {cid}",
+            }
+        )
     total = sum(c["score"] for c in checks)
-    return {"schema_version": 1, "exercise": exercise, "submission": submission,
-            "status": status, "passed": status == "graded" and total >= 50,
-            "score": total, "max_score": 100, "checks": checks, "message": message}
+    return {
+        "schema_version": 1,
+        "exercise": exercise,
+        "submission": submission,
+        "status": status,
+        "passed": status == "graded" and total >= 50,
+        "score": total,
+        "max_score": 100,
+        "checks": checks,
+        "message": message,
+    }
 
 
 def failure_report(*, exercise: str, submission: str, status: str, message: str) -> dict[str, Any]:
@@ -49,8 +78,9 @@ def failure_report(*, exercise: str, submission: str, status: str, message: str)
 
 
 class FakeGrader:
-    def __init__(self, *, exercise: str, size: int | None = None,
-                 rubric: Path | None = None) -> None:
+    def __init__(
+        self, *, exercise: str, size: int | None = None, rubric: Path | None = None
+    ) -> None:
         if os.environ.get("FAKE_GRADER_FAIL_INIT"):
             raise RuntimeError("no GL today")
         self.exercise = exercise
@@ -73,16 +103,19 @@ class FakeGrader:
         time.sleep(self.delay)
         m = re.search(r"SCORE=(\d+(?:\.\d+)?)", text)
         if m:
-            rep = _report(self.exercise, submission, "graded", float(m.group(1)) / 100,
-                          "partly right")
+            rep = _report(
+                self.exercise, submission, "graded", float(m.group(1)) / 100, "partly right"
+            )
         elif "void main" in text:
             rep = _report(self.exercise, submission, "graded", 1.0, "")
         else:
-            rep = _report(self.exercise, submission, "compile_error", 0.0,
-                          "0:1: error: syntax error")
+            rep = _report(
+                self.exercise, submission, "compile_error", 0.0, "0:1: error: syntax error"
+            )
         if html is not None:
-            html.write_text(f"<html><body>{submission}: {rep['score']}</body></html>",
-                            encoding="utf-8")
+            html.write_text(
+                f"<html><body>{submission}: {rep['score']}</body></html>", encoding="utf-8"
+            )
         if self.log:
             fd = os.open(self.log, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
             try:
@@ -99,9 +132,11 @@ class FakeGrader:
 
 FAKE = str(Path(__file__).resolve()) + ":FakeGrader"
 
-GOOD = (b"#version 330 core\nin vec2 uv;\nuniform sampler2D normalMap;\nout vec4 fragColor;\n"
-        b"void main() {\n    vec3 n = texture(normalMap, uv).rgb * 2.0 - 1.0;\n"
-        b"    fragColor = vec4(n, 1.0);\n}\n")
+GOOD = (
+    b"#version 330 core\nin vec2 uv;\nuniform sampler2D normalMap;\nout vec4 fragColor;\n"
+    b"void main() {\n    vec3 n = texture(normalMap, uv).rgb * 2.0 - 1.0;\n"
+    b"    fragColor = vec4(n, 1.0);\n}\n"
+)
 
 
 def shader(tag: str = "", score: float | None = None) -> bytes:
@@ -112,8 +147,13 @@ def shader(tag: str = "", score: float | None = None) -> bytes:
     return GOOD + extra.encode()
 
 
-def make_zip(path: Path, entries: dict[str, bytes], *, symlinks: dict[str, str] | None = None,
-             utf8_flag: bool = True) -> Path:
+def make_zip(
+    path: Path,
+    entries: dict[str, bytes],
+    *,
+    symlinks: dict[str, str] | None = None,
+    utf8_flag: bool = True,
+) -> Path:
     """A zip of ``entries``; ``utf8_flag=False`` stores UTF-8 names without the UTF-8 flag."""
     placeholders: dict[bytes, bytes] = {}
     with zipfile.ZipFile(path, "w", compression=zipfile.ZIP_DEFLATED) as zf:

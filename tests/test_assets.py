@@ -42,8 +42,9 @@ def _reference_normals(h: np.ndarray, strength: float) -> np.ndarray:
     dh_dv[1:-1] = hh[2:] - hh[:-2]
     dh_dv[0] = hh[1] - hh[-1]
     dh_dv[-1] = hh[0] - hh[-2]
-    n = np.stack([-strength * dh_du * size_u / 2, -strength * dh_dv * size_v / 2,
-                  np.ones_like(hh)], axis=-1)
+    n = np.stack(
+        [-strength * dh_du * size_u / 2, -strength * dh_dv * size_v / 2, np.ones_like(hh)], axis=-1
+    )
     return n / np.linalg.norm(n, axis=-1, keepdims=True)
 
 
@@ -177,8 +178,9 @@ def test_encode_decode_normals() -> None:
 
 
 def test_make_assets_check_passes_on_committed_files() -> None:
-    proc = subprocess.run([sys.executable, str(SCRIPT), "--check"], capture_output=True,
-                          text=True, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, str(SCRIPT), "--check"], capture_output=True, text=True, timeout=120
+    )
     assert proc.returncode == 0, f"committed assets are stale:\n{proc.stdout}{proc.stderr}"
 
 
@@ -189,8 +191,12 @@ def test_make_assets_check_detects_changes(tmp_path: Path) -> None:
     c[100, 200, 1] ^= 1
     assets.save_png(copy / "normal.png", c)
     (copy / "README.md").unlink()
-    proc = subprocess.run([sys.executable, str(SCRIPT), "--check", "--dir", str(copy)],
-                          capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, str(SCRIPT), "--check", "--dir", str(copy)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert proc.returncode == 1, f"exit {proc.returncode}, want 1:\n{proc.stderr}"
     assert "normal.png: 1 values differ" in proc.stderr, proc.stderr
     assert "README.md" in proc.stderr and "diffuse.png" not in proc.stderr, proc.stderr
@@ -236,8 +242,11 @@ def test_load_png_rejects_garbage(tmp_path: Path) -> None:
     truncated = tmp_path / "truncated.png"
     truncated.write_bytes((ASSET_DIR / "normal.png").read_bytes()[:5000])
 
-    for path, words in ((text, "not a readable PNG"), (jpeg, "not a PNG file (it is JPEG)"),
-                        (truncated, "not a readable PNG")):
+    for path, words in (
+        (text, "not a readable PNG"),
+        (jpeg, "not a PNG file (it is JPEG)"),
+        (truncated, "not a readable PNG"),
+    ):
         with pytest.raises(ValueError, match="PNG") as info:
             assets.load_png(path)
         assert str(path) in str(info.value) and words in str(info.value), str(info.value)

@@ -23,11 +23,16 @@ def _subs(path: Path) -> dict[str, disc.Submission]:
 
 
 def test_moodle_41_folders_with_subfolders_and_croatian_names(tmp_path: Path) -> None:
-    z = make_zip(tmp_path / "s.zip", {
-        "Ana Kovačević_123456_assignsubmission_file/lab/shaders/normal_mapping.frag": shader("a"),
-        "Ana Kovačević_123456_assignsubmission_file/izvještaj.pdf": b"%PDF",
-        "Đuro Šećerović_200001_assignsubmission_file/a.frag": shader("b"),
-    })
+    z = make_zip(
+        tmp_path / "s.zip",
+        {
+            "Ana Kovačević_123456_assignsubmission_file/lab/shaders/normal_mapping.frag": shader(
+                "a"
+            ),
+            "Ana Kovačević_123456_assignsubmission_file/izvještaj.pdf": b"%PDF",
+            "Đuro Šećerović_200001_assignsubmission_file/a.frag": shader("b"),
+        },
+    )
     d, close = discover(z)
     close()
     assert d.layout == "moodle-4.1", d.layout
@@ -40,9 +45,12 @@ def test_moodle_41_folders_with_subfolders_and_croatian_names(tmp_path: Path) ->
 
 
 def test_moodle_3x_trailing_underscore(tmp_path: Path) -> None:
-    z = make_zip(tmp_path / "s.zip", {
-        "Marko Žužić_123457_assignsubmission_file_/shader.frag": shader(),
-    })
+    z = make_zip(
+        tmp_path / "s.zip",
+        {
+            "Marko Žužić_123457_assignsubmission_file_/shader.frag": shader(),
+        },
+    )
     subs = _subs(z)
     s = subs["Marko Žužić_123457"]
     assert s.folder == "Marko Žužić_123457_assignsubmission_file_", s.folder
@@ -50,10 +58,13 @@ def test_moodle_3x_trailing_underscore(tmp_path: Path) -> None:
 
 
 def test_folders_off_keeps_underscores_of_the_file_name(tmp_path: Path) -> None:
-    z = make_zip(tmp_path / "s.zip", {
-        "Iva Čačić_123458_assignsubmission_file_moj_shader_v2.frag": shader(),
-        "Iva Čačić_123458_assignsubmission_file_slika.png": b"\x89PNG",
-    })
+    z = make_zip(
+        tmp_path / "s.zip",
+        {
+            "Iva Čačić_123458_assignsubmission_file_moj_shader_v2.frag": shader(),
+            "Iva Čačić_123458_assignsubmission_file_slika.png": b"\x89PNG",
+        },
+    )
     d, close = discover(z)
     close()
     assert d.layout == "moodle-flat", d.layout
@@ -63,11 +74,14 @@ def test_folders_off_keeps_underscores_of_the_file_name(tmp_path: Path) -> None:
     assert s.folder == "Iva Čačić_123458_assignsubmission_file"
 
 
-@pytest.mark.parametrize("name", [
-    "Luka Ćorić_123459_assignsubmission_onlinetext/onlinetext.html",
-    "Luka Ćorić_123459_assignsubmission_onlinetext_/onlinetext.html",
-    "Luka Ćorić_123459_assignsubmission_onlinetext_onlinetext.html",
-])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "Luka Ćorić_123459_assignsubmission_onlinetext/onlinetext.html",
+        "Luka Ćorić_123459_assignsubmission_onlinetext_/onlinetext.html",
+        "Luka Ćorić_123459_assignsubmission_onlinetext_onlinetext.html",
+    ],
+)
 def test_onlinetext_layouts(tmp_path: Path, name: str) -> None:
     z = make_zip(tmp_path / "s.zip", {name: b"<p>void main() {}</p>"})
     s = _subs(z)["Luka Ćorić_123459"]
@@ -75,10 +89,13 @@ def test_onlinetext_layouts(tmp_path: Path, name: str) -> None:
 
 
 def test_file_and_onlinetext_of_one_student_are_one_submission(tmp_path: Path) -> None:
-    z = make_zip(tmp_path / "s.zip", {
-        "Ana Babić_1_assignsubmission_onlinetext/onlinetext.html": b"<p>hi</p>",
-        "Ana Babić_1_assignsubmission_file/a.frag": shader(),
-    })
+    z = make_zip(
+        tmp_path / "s.zip",
+        {
+            "Ana Babić_1_assignsubmission_onlinetext/onlinetext.html": b"<p>hi</p>",
+            "Ana Babić_1_assignsubmission_file/a.frag": shader(),
+        },
+    )
     subs = _subs(z)
     assert list(subs) == ["Ana Babić_1"], list(subs)
     assert subs["Ana Babić_1"].folder == "Ana Babić_1_assignsubmission_file"
@@ -86,12 +103,15 @@ def test_file_and_onlinetext_of_one_student_are_one_submission(tmp_path: Path) -
 
 
 def test_mixed_layouts_and_a_wrapping_folder(tmp_path: Path) -> None:
-    z = make_zip(tmp_path / "s.zip", {
-        "download/A A_1_assignsubmission_file/a.frag": shader("1"),
-        "download/B B_2_assignsubmission_file_/b.frag": shader("2"),
-        "download/C C_3_assignsubmission_file_c.frag": shader("3"),
-        "download/__MACOSX/._x": b"junk",
-    })
+    z = make_zip(
+        tmp_path / "s.zip",
+        {
+            "download/A A_1_assignsubmission_file/a.frag": shader("1"),
+            "download/B B_2_assignsubmission_file_/b.frag": shader("2"),
+            "download/C C_3_assignsubmission_file_c.frag": shader("3"),
+            "download/__MACOSX/._x": b"junk",
+        },
+    )
     d, close = discover(z)
     close()
     assert d.layout == "moodle-mixed", d.layout
@@ -119,8 +139,9 @@ def test_plain_folder_of_files_and_of_student_folders(tmp_path: Path) -> None:
 
 def test_names_are_nfc_and_utf8_without_the_zip_flag(tmp_path: Path) -> None:
     nfd = unicodedata.normalize("NFD", "Šime Čović")
-    z = make_zip(tmp_path / "s.zip", {f"{nfd}_77_assignsubmission_file/a.frag": shader()},
-                 utf8_flag=False)
+    z = make_zip(
+        tmp_path / "s.zip", {f"{nfd}_77_assignsubmission_file/a.frag": shader()}, utf8_flag=False
+    )
     subs = _subs(z)
     assert list(subs) == ["Šime Čović_77"], [ascii(k) for k in subs]
 
@@ -128,29 +149,40 @@ def test_names_are_nfc_and_utf8_without_the_zip_flag(tmp_path: Path) -> None:
 def test_parse_moodle_part_like_moodles_importer() -> None:
     mp = parse_moodle_part("Ana Kovačević_123456_assignsubmission_file")
     assert mp is not None and (mp.name, mp.participant, mp.plugin, mp.rest) == (
-        "Ana Kovačević", "123456", "file", "")
+        "Ana Kovačević",
+        "123456",
+        "file",
+        "",
+    )
     mp = parse_moodle_part("Ana_K_123_assignsubmission_file_x_y.frag")  # not Moodle-made
     assert mp is not None and (mp.name, mp.participant, mp.rest) == ("Ana_K", "123", "x_y.frag")
     assert parse_moodle_part("Ana Kovačević") is None
     assert parse_moodle_part("Ana_abc_assignsubmission_file") is None
 
 
-@pytest.mark.parametrize(("raw", "parts"), [
-    ("../../etc/evil.frag", ("etc", "evil.frag")),
-    ("/abs/path.frag", ("abs", "path.frag")),
-    ("C:\\Users\\x\\a.frag", ("Users", "x", "a.frag")),
-    ("a/./b/../c.frag", ("a", "b", "c.frag")),
-])
+@pytest.mark.parametrize(
+    ("raw", "parts"),
+    [
+        ("../../etc/evil.frag", ("etc", "evil.frag")),
+        ("/abs/path.frag", ("abs", "path.frag")),
+        ("C:\\Users\\x\\a.frag", ("Users", "x", "a.frag")),
+        ("a/./b/../c.frag", ("a", "b", "c.frag")),
+    ],
+)
 def test_normalize_entry_name_never_escapes(raw: str, parts: tuple[str, ...]) -> None:
     assert normalize_entry_name(raw) == parts
 
 
 def test_hostile_entries_are_read_not_extracted(tmp_path: Path) -> None:
-    z = make_zip(tmp_path / "s.zip", {
-        "../../escaped.frag": shader(),
-        "/etc/abs.frag": shader(),
-        "Ana A_1_assignsubmission_file/../../../zip-slip.frag": shader(),
-    }, symlinks={"Ana A_1_assignsubmission_file/link.frag": "/etc/passwd"})
+    z = make_zip(
+        tmp_path / "s.zip",
+        {
+            "../../escaped.frag": shader(),
+            "/etc/abs.frag": shader(),
+            "Ana A_1_assignsubmission_file/../../../zip-slip.frag": shader(),
+        },
+        symlinks={"Ana A_1_assignsubmission_file/link.frag": "/etc/passwd"},
+    )
     before = sorted(p.name for p in tmp_path.parent.iterdir())
     d, close = discover(z)
     close()
@@ -166,8 +198,11 @@ def test_hostile_entries_are_read_not_extracted(tmp_path: Path) -> None:
 
 def test_a_student_with_only_a_link_or_an_empty_folder_still_exists(tmp_path: Path) -> None:
     path = tmp_path / "s.zip"
-    make_zip(path, {"A A_1_assignsubmission_file/a.frag": shader()},
-             symlinks={"L L_2_assignsubmission_file/x.frag": "/etc/passwd"})
+    make_zip(
+        path,
+        {"A A_1_assignsubmission_file/a.frag": shader()},
+        symlinks={"L L_2_assignsubmission_file/x.frag": "/etc/passwd"},
+    )
     with zipfile.ZipFile(path, "a") as zf:
         zf.writestr(zipfile.ZipInfo("E E_3_assignsubmission_file/"), b"")
     from grader.batch.pick import pick_shader
@@ -175,7 +210,8 @@ def test_a_student_with_only_a_link_or_an_empty_folder_still_exists(tmp_path: Pa
     subs = _subs(path)
     assert sorted(subs) == ["A A_1", "E E_3", "L L_2"], sorted(subs)
     assert pick_shader(subs["L L_2"], "normal-mapping").reason == (
-        "no usable shader in the submission: x.frag is a symbolic link (not followed)")
+        "no usable shader in the submission: x.frag is a symbolic link (not followed)"
+    )
     assert pick_shader(subs["E E_3"], "normal-mapping").reason == "the submission has no files"
 
 
@@ -209,8 +245,9 @@ def test_zip_bomb_is_bounded(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) ->
 
 def test_too_many_entries_are_cut(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(disc, "MAX_ENTRIES", 5)
-    z = make_zip(tmp_path / "s.zip", {f"S S_{i}_assignsubmission_file/a.frag": b"x"
-                                      for i in range(1, 11)})
+    z = make_zip(
+        tmp_path / "s.zip", {f"S S_{i}_assignsubmission_file/a.frag": b"x" for i in range(1, 11)}
+    )
     d, close = discover(z)
     close()
     assert len(d.submissions) == 5, len(d.submissions)

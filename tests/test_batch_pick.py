@@ -15,24 +15,40 @@ def _sub(files: dict[str, bytes], plugin: str | None = None) -> Submission:
     def reader(data: bytes):  # type: ignore[no-untyped-def]
         return lambda limit: data[:limit]
 
-    return Submission("Ana A_1", "Ana A", "1", None,
-                      [StudentFile(p, len(d), reader(d), plugin, p) for p, d in files.items()])
+    return Submission(
+        "Ana A_1",
+        "Ana A",
+        "1",
+        None,
+        [StudentFile(p, len(d), reader(d), plugin, p) for p, d in files.items()],
+    )
 
 
 SHADOW = b"#version 330 core\nuniform sampler2D shadowMap;\nout vec4 c;\nvoid main(){c=vec4(0);}\n"
 
 
 def test_one_shader_among_other_files() -> None:
-    p = pick_shader(_sub({"report.pdf": b"%PDF\x00", "shot.png": b"\x89PNG\x00",
-                          "a.frag": shader()}), "normal-mapping")
+    p = pick_shader(
+        _sub({"report.pdf": b"%PDF\x00", "shot.png": b"\x89PNG\x00", "a.frag": shader()}),
+        "normal-mapping",
+    )
     assert (p.file, p.ambiguous) == ("a.frag", False), p
     assert p.source == shader()
 
 
 def test_frag_beats_txt_and_vertex_shader_is_skipped() -> None:
     vert = b"#version 330 core\nin vec3 p;\nvoid main(){ gl_Position = vec4(p,1); }\n"
-    p = pick_shader(_sub({"notes.txt": shader("txt"), "x.vert": vert, "b.glsl": vert,
-                          "main.frag": shader("frag")}), "normal-mapping")
+    p = pick_shader(
+        _sub(
+            {
+                "notes.txt": shader("txt"),
+                "x.vert": vert,
+                "b.glsl": vert,
+                "main.frag": shader("frag"),
+            }
+        ),
+        "normal-mapping",
+    )
     assert p.file == "main.frag", p
     assert not p.ambiguous, p.reason
     assert ("b.glsl", "looks like a vertex shader (sets gl_Position)") in p.skipped, p.skipped
@@ -60,18 +76,21 @@ def test_the_exercise_decides_between_both_exercises_files() -> None:
 
 
 def test_backup_looking_names_lose_a_tie() -> None:
-    p = pick_shader(_sub({"shader_old.frag": shader("1"), "shader.frag": shader("2")}),
-                    "normal-mapping")
+    p = pick_shader(
+        _sub({"shader_old.frag": shader("1"), "shader.frag": shader("2")}), "normal-mapping"
+    )
     assert p.file == "shader.frag" and not p.ambiguous, p.reason
 
 
 def test_nothing_usable_says_why() -> None:
     p = pick_shader(_sub({"report.pdf": b"%PDF"}), "normal-mapping")
     assert p.source is None
-    assert p.reason == ("no .frag/.glsl/.fx/.hlsl/.txt file in the submission; "
-                        "found: report.pdf"), p.reason
-    p = pick_shader(_sub({"a.frag": b"", "b.frag": b"\x00\x01ELF", "c.txt": b"hello"}),
-                    "normal-mapping")
+    assert p.reason == (
+        "no .frag/.glsl/.fx/.hlsl/.txt file in the submission; found: report.pdf"
+    ), p.reason
+    p = pick_shader(
+        _sub({"a.frag": b"", "b.frag": b"\x00\x01ELF", "c.txt": b"hello"}), "normal-mapping"
+    )
     assert p.source is None
     for text in ("a.frag is empty (0 bytes)", "b.frag is binary", "c.txt does not look"):
         assert text in p.reason, p.reason
@@ -86,8 +105,9 @@ def test_huge_file_is_not_read() -> None:
         calls.append(limit)
         return b"x" * limit
 
-    sub = Submission("H_1", "H", "1", None,
-                     [StudentFile("big.frag", 2 * 1024**3, read, None, "big.frag")])
+    sub = Submission(
+        "H_1", "H", "1", None, [StudentFile("big.frag", 2 * 1024**3, read, None, "big.frag")]
+    )
     p = pick_shader(sub, "normal-mapping")
     assert calls == [], calls
     assert "big.frag is 2048.0 MiB, larger than the 256 KiB limit" in p.reason, p.reason
@@ -105,23 +125,29 @@ def test_non_utf8_source_is_passed_as_bytes() -> None:
 
 
 def test_onlinetext_is_extracted_and_unescaped() -> None:
-    page = ('<!DOCTYPE html><html><head><meta charset="UTF-8"></head><body>'
-            "<p>#version 330 core</p><p>out vec4 fragColor;</p>"
-            "<p>void main() {<br>&nbsp;&nbsp;&nbsp; if (a &lt; b &amp;&amp; c &gt; 0.5)"
-            " fragColor = vec4(1.0);<br>}</p><p>// sjena: š&#269;</p></body></html>")
+    page = (
+        '<!DOCTYPE html><html><head><meta charset="UTF-8"></head><body>'
+        "<p>#version 330 core</p><p>out vec4 fragColor;</p>"
+        "<p>void main() {<br>&nbsp;&nbsp;&nbsp; if (a &lt; b &amp;&amp; c &gt; 0.5)"
+        " fragColor = vec4(1.0);<br>}</p><p>// sjena: š&#269;</p></body></html>"
+    )
     text = extract_onlinetext(page.encode("utf-8"))
-    assert text == ("#version 330 core\nout vec4 fragColor;\nvoid main() {\n"
-                    "    if (a < b && c > 0.5) fragColor = vec4(1.0);\n}\n// sjena: šč\n"), text
-    p = pick_shader(_sub({"onlinetext.html": page.encode()}, plugin="onlinetext"),
-                    "normal-mapping")
+    assert text == (
+        "#version 330 core\nout vec4 fragColor;\nvoid main() {\n"
+        "    if (a < b && c > 0.5) fragColor = vec4(1.0);\n}\n// sjena: šč\n"
+    ), text
+    p = pick_shader(_sub({"onlinetext.html": page.encode()}, plugin="onlinetext"), "normal-mapping")
     assert p.source == text.encode("utf-8") and p.file == "onlinetext.html", p
 
 
 def test_onlinetext_pre_block_wins() -> None:
-    page = ("<p>Evo mog rješenja:</p><pre>#version 330 core\nvoid main() {\n"
-            "  float x = 1.0;\n}\n</pre><p>Hvala!</p>")
+    page = (
+        "<p>Evo mog rješenja:</p><pre>#version 330 core\nvoid main() {\n"
+        "  float x = 1.0;\n}\n</pre><p>Hvala!</p>"
+    )
     assert extract_onlinetext(page.encode()) == (
-        "#version 330 core\nvoid main() {\n  float x = 1.0;\n}\n")
+        "#version 330 core\nvoid main() {\n  float x = 1.0;\n}\n"
+    )
 
 
 def test_empty_onlinetext() -> None:
@@ -132,6 +158,7 @@ def test_empty_onlinetext() -> None:
 
 def test_corpus_like_files(tmp_path: Path) -> None:
     (tmp_path / "x").write_text("unused")  # keeps tmp_path used for pytest's sake
-    p = pick_shader(_sub({"shader.fx": b"float4 PS() : COLOR0 { return 1; }\ntechnique T {}"}),
-                    "normal-mapping")
+    p = pick_shader(
+        _sub({"shader.fx": b"float4 PS() : COLOR0 { return 1; }\ntechnique T {}"}), "normal-mapping"
+    )
     assert p.file == "shader.fx", p.reason

@@ -38,15 +38,20 @@ def _logged(log: Path) -> list[tuple[int, str]]:
 
 @pytest.mark.slow
 def test_kill_9_then_rerun(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    src = make_zip(tmp_path / "d.zip", {
-        f"Student Čđšž {i:02d}_{500000 + i}_assignsubmission_file/a.frag": shader(str(i))
-        for i in range(N)})
+    src = make_zip(
+        tmp_path / "d.zip",
+        {
+            f"Student Čđšž {i:02d}_{500000 + i}_assignsubmission_file/a.frag": shader(str(i))
+            for i in range(N)
+        },
+    )
     out, log = tmp_path / "out", tmp_path / "log.txt"
-    env = dict(os.environ, FAKE_GRADER_LOG=str(log), FAKE_GRADER_DELAY="0.1",
-               PYTHONPATH=str(ROOT))
-    code = (f"from pathlib import Path; from grader.batch import run_batch; "
-            f"run_batch(path=Path({str(src)!r}), exercise='normal-mapping', "
-            f"out=Path({str(out)!r}), jobs=2, progress=False, grader_factory={FAKE!r})")
+    env = dict(os.environ, FAKE_GRADER_LOG=str(log), FAKE_GRADER_DELAY="0.1", PYTHONPATH=str(ROOT))
+    code = (
+        f"from pathlib import Path; from grader.batch import run_batch; "
+        f"run_batch(path=Path({str(src)!r}), exercise='normal-mapping', "
+        f"out=Path({str(out)!r}), jobs=2, progress=False, grader_factory={FAKE!r})"
+    )
     proc = subprocess.Popen([sys.executable, "-c", code], env=env, cwd=ROOT)
     deadline = time.monotonic() + 60
     reports = out / "reports"
@@ -71,8 +76,9 @@ def test_kill_9_then_rerun(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> N
     logged_before = len(_logged(log))
 
     monkeypatch.setenv("FAKE_GRADER_LOG", str(log))
-    res = run_batch(path=src, exercise="normal-mapping", out=out, jobs=2, progress=False,
-                    grader_factory=FAKE)
+    res = run_batch(
+        path=src, exercise="normal-mapping", out=out, jobs=2, progress=False, grader_factory=FAKE
+    )
     assert res.total == N and res.cached == len(done_before), res
     assert res.graded == N - len(done_before), res
 

@@ -14,31 +14,41 @@ from grader.errors import GraderError
 
 
 def _download(tmp_path: Path) -> Path:
-    return make_zip(tmp_path / "download.zip", {
-        "Ana Kovačević_100001_assignsubmission_file/normal_mapping.frag": shader("ana"),
-        "Ivan Đurić_100002_assignsubmission_file_/src/a.frag": shader("ivan", score=40),
-        "Šime Žić_100003_assignsubmission_file_report.pdf": b"%PDF-1.4\x00",
-        "Ćiro Čop_100004_assignsubmission_onlinetext/onlinetext.html":
-            b"<p>#version 330 core</p><p>void main() { }</p><p>// SCORE=75</p>",
-        "Hana Hang_100005_assignsubmission_file/x.frag": shader("HANG"),
-        "Kruno Crash_100006_assignsubmission_file/x.frag": shader("CRASH"),
-        "Rina Raise_100007_assignsubmission_file/x.frag": shader("RAISE"),
-        "Bora Bad_100008_assignsubmission_file/x.frag": shader("BADREPORT"),
-        "Tea Tih_100009_assignsubmission_file/x.frag": b"no shader here, just words",
-    })
+    return make_zip(
+        tmp_path / "download.zip",
+        {
+            "Ana Kovačević_100001_assignsubmission_file/normal_mapping.frag": shader("ana"),
+            "Ivan Đurić_100002_assignsubmission_file_/src/a.frag": shader("ivan", score=40),
+            "Šime Žić_100003_assignsubmission_file_report.pdf": b"%PDF-1.4\x00",
+            "Ćiro Čop_100004_assignsubmission_onlinetext/onlinetext.html": b"<p>#version 330 core</p><p>void main() { }</p><p>// SCORE=75</p>",
+            "Hana Hang_100005_assignsubmission_file/x.frag": shader("HANG"),
+            "Kruno Crash_100006_assignsubmission_file/x.frag": shader("CRASH"),
+            "Rina Raise_100007_assignsubmission_file/x.frag": shader("RAISE"),
+            "Bora Bad_100008_assignsubmission_file/x.frag": shader("BADREPORT"),
+            "Tea Tih_100009_assignsubmission_file/x.frag": b"no shader here, just words",
+        },
+    )
 
 
 def _log_lines(log: Path) -> list[str]:
     return log.read_text(encoding="utf-8").splitlines() if log.exists() else []
 
 
-def test_batch_survives_hang_crash_and_bad_reports(tmp_path: Path,
-                                                    monkeypatch: pytest.MonkeyPatch) -> None:
+def test_batch_survives_hang_crash_and_bad_reports(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
     log = tmp_path / "grades.log"
     monkeypatch.setenv("FAKE_GRADER_LOG", str(log))
     out = tmp_path / "out"
-    res = run_batch(path=_download(tmp_path), exercise="normal-mapping", out=out, jobs=2,
-                    timeout=2.0, progress=False, grader_factory=FAKE)
+    res = run_batch(
+        path=_download(tmp_path),
+        exercise="normal-mapping",
+        out=out,
+        jobs=2,
+        timeout=2.0,
+        progress=False,
+        grader_factory=FAKE,
+    )
     assert (res.total, res.graded, res.cached) == (9, 9, 0), res
     results = json.loads((out / "results.json").read_text(encoding="utf-8"))
     assert results["schema_version"] == 1 and results["exercise"] == "normal-mapping"
@@ -46,22 +56,27 @@ def test_batch_survives_hang_crash_and_bad_reports(tmp_path: Path,
     assert len(by_name) == 9, sorted(by_name)
     status = {n: r["status"] for n, r in by_name.items()}
     assert status == {
-        "Ana Kovačević": "graded", "Ivan Đurić": "graded", "Šime Žić": "invalid_input",
-        "Ćiro Čop": "graded", "Hana Hang": "timeout", "Kruno Crash": "internal_error",
-        "Rina Raise": "internal_error", "Bora Bad": "internal_error",
+        "Ana Kovačević": "graded",
+        "Ivan Đurić": "graded",
+        "Šime Žić": "invalid_input",
+        "Ćiro Čop": "graded",
+        "Hana Hang": "timeout",
+        "Kruno Crash": "internal_error",
+        "Rina Raise": "internal_error",
+        "Bora Bad": "internal_error",
         "Tea Tih": "compile_error",  # a .frag that is not GLSL is for the compiler to judge
     }, status
     assert by_name["Ivan Đurić"]["score"] == 52, by_name["Ivan Đurić"]["score"]
     assert by_name["Ćiro Čop"]["score"] == 80, by_name["Ćiro Čop"]["score"]
-    assert by_name["Ana Kovačević"]["student"] == {"name": "Ana Kovačević",
-                                                   "participant": "100001"}
+    assert by_name["Ana Kovačević"]["student"] == {"name": "Ana Kovačević", "participant": "100001"}
     assert "killed by SIGSEGV" in by_name["Kruno Crash"]["message"], by_name["Kruno Crash"]
     assert "2 times" in by_name["Kruno Crash"]["message"]
     assert "bad report" in by_name["Bora Bad"]["message"], by_name["Bora Bad"]["message"]
     assert "found: report.pdf" in by_name["Šime Žić"]["message"]
     assert "after 2 s" in by_name["Hana Hang"]["message"]
     assert by_name["Ivan Đurić"]["submission"] == (
-        "Ivan Đurić_100002_assignsubmission_file_/src/a.frag")
+        "Ivan Đurić_100002_assignsubmission_file_/src/a.frag"
+    )
     for r in results["submissions"]:
         key = r["batch"]["key"]
         assert json.loads((out / "reports" / f"{key}.json").read_text("utf-8")) == r
@@ -81,18 +96,33 @@ def test_batch_survives_hang_crash_and_bad_reports(tmp_path: Path,
 
     # Rerun: nothing is graded again except internal errors (the grader's fault).
     before = len(_log_lines(log))
-    res2 = run_batch(path=_download(tmp_path), exercise="normal-mapping", out=out, jobs=2,
-                     timeout=2.0, progress=False, grader_factory=FAKE)
+    res2 = run_batch(
+        path=_download(tmp_path),
+        exercise="normal-mapping",
+        out=out,
+        jobs=2,
+        timeout=2.0,
+        progress=False,
+        grader_factory=FAKE,
+    )
     assert (res2.graded, res2.cached) == (3, 6), res2
     assert len(_log_lines(log)) == before, _log_lines(log)[before:]
 
 
 def test_grader_cache_key_change_regrades(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    src = make_zip(tmp_path / "d.zip", {
-        f"S{i} Š_{i}_assignsubmission_file/a.frag": shader(str(i)) for i in range(1, 5)})
+    src = make_zip(
+        tmp_path / "d.zip",
+        {f"S{i} Š_{i}_assignsubmission_file/a.frag": shader(str(i)) for i in range(1, 5)},
+    )
     out = tmp_path / "out"
-    kw = {"path": src, "exercise": "normal-mapping", "out": out, "jobs": 2, "progress": False,
-          "grader_factory": FAKE}
+    kw = {
+        "path": src,
+        "exercise": "normal-mapping",
+        "out": out,
+        "jobs": 2,
+        "progress": False,
+        "grader_factory": FAKE,
+    }
     first = run_batch(**kw)  # type: ignore[arg-type]
     assert (first.graded, first.cached) == (4, 0), first
     again = run_batch(**kw)  # type: ignore[arg-type]
@@ -101,8 +131,13 @@ def test_grader_cache_key_change_regrades(tmp_path: Path, monkeypatch: pytest.Mo
     changed = run_batch(**kw)  # type: ignore[arg-type]
     assert (changed.graded, changed.cached) == (4, 0), changed
     # A changed submission is graded again, the others are not.
-    make_zip(src, {f"S{i} Š_{i}_assignsubmission_file/a.frag": shader(str(i) + ("x" * (i == 2)))
-                   for i in range(1, 5)})
+    make_zip(
+        src,
+        {
+            f"S{i} Š_{i}_assignsubmission_file/a.frag": shader(str(i) + ("x" * (i == 2)))
+            for i in range(1, 5)
+        },
+    )
     edited = run_batch(**kw)  # type: ignore[arg-type]
     assert (edited.graded, edited.cached) == (1, 3), edited
 
@@ -116,41 +151,71 @@ def test_plain_folder_and_output_inside_input(tmp_path: Path) -> None:
     (root / "Prazan").mkdir()
     out = root / "graded"
     for _ in range(2):
-        res = run_batch(path=root, exercise="normal-mapping", out=out, jobs=1, progress=False,
-                        grader_factory=FAKE)
+        res = run_batch(
+            path=root,
+            exercise="normal-mapping",
+            out=out,
+            jobs=1,
+            progress=False,
+            grader_factory=FAKE,
+        )
         assert res.total == 3, (res.total, res.warnings)
     results = json.loads((out / "results.json").read_text("utf-8"))
-    names = [(r["student"]["name"], r["student"]["participant"], r["status"])
-             for r in results["submissions"]]
-    assert names == [("ana", None, "graded"), ("Ivo Ivić", None, "graded"),
-                     ("Prazan", None, "invalid_input")], names
+    names = [
+        (r["student"]["name"], r["student"]["participant"], r["status"])
+        for r in results["submissions"]
+    ]
+    assert names == [
+        ("ana", None, "graded"),
+        ("Ivo Ivić", None, "graded"),
+        ("Prazan", None, "invalid_input"),
+    ], names
 
 
 def test_worker_that_cannot_start_is_an_environment_error(
-        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
     monkeypatch.setenv("FAKE_GRADER_FAIL_INIT", "1")
-    src = make_zip(tmp_path / "d.zip", {"A A_1_assignsubmission_file/a.frag": shader(),
-                                        "B B_2_assignsubmission_file/a.pdf": b"%PDF"})
+    src = make_zip(
+        tmp_path / "d.zip",
+        {
+            "A A_1_assignsubmission_file/a.frag": shader(),
+            "B B_2_assignsubmission_file/a.pdf": b"%PDF",
+        },
+    )
     with pytest.raises(GraderError, match="no GL today"):
-        run_batch(path=src, exercise="normal-mapping", out=tmp_path / "out", jobs=1,
-                  progress=False, grader_factory=FAKE)
+        run_batch(
+            path=src,
+            exercise="normal-mapping",
+            out=tmp_path / "out",
+            jobs=1,
+            progress=False,
+            grader_factory=FAKE,
+        )
     # What needed no grader is kept for the rerun.
     assert (tmp_path / "out" / "reports" / "B B_2.json").is_file()
 
 
-@pytest.mark.parametrize(("kwargs", "match"), [
-    ({"path": "missing.zip"}, "no such file"),
-    ({"exercise": "ray-tracing"}, "unknown exercise"),
-    ({"jobs": 0}, "at least 1"),
-    ({"timeout": 0}, "positive"),
-    ({"worksheet": "nope.csv"}, "no such worksheet"),
-])
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"path": "missing.zip"}, "no such file"),
+        ({"exercise": "ray-tracing"}, "unknown exercise"),
+        ({"jobs": 0}, "at least 1"),
+        ({"timeout": 0}, "positive"),
+        ({"worksheet": "nope.csv"}, "no such worksheet"),
+    ],
+)
 def test_called_wrongly(tmp_path: Path, kwargs: dict[str, object], match: str) -> None:
     src = make_zip(tmp_path / "d.zip", {"A A_1_assignsubmission_file/a.frag": shader()})
-    args: dict[str, object] = {"path": src, "exercise": "normal-mapping", "out": tmp_path / "o",
-                               "progress": False, "grader_factory": FAKE}
-    args.update({k: tmp_path / v if k in ("path", "worksheet") else v
-                 for k, v in kwargs.items()})
+    args: dict[str, object] = {
+        "path": src,
+        "exercise": "normal-mapping",
+        "out": tmp_path / "o",
+        "progress": False,
+        "grader_factory": FAKE,
+    }
+    args.update({k: tmp_path / v if k in ("path", "worksheet") else v for k, v in kwargs.items()})
     with pytest.raises(GraderError, match=match):
         run_batch(**args)  # type: ignore[arg-type]
 
@@ -159,8 +224,13 @@ def test_not_a_zip(tmp_path: Path) -> None:
     bad = tmp_path / "x.zip"
     bad.write_bytes(b"not a zip at all")
     with pytest.raises(GraderError, match="not a folder or a zip"):
-        run_batch(path=bad, exercise="normal-mapping", out=tmp_path / "o", progress=False,
-                  grader_factory=FAKE)
+        run_batch(
+            path=bad,
+            exercise="normal-mapping",
+            out=tmp_path / "o",
+            progress=False,
+            grader_factory=FAKE,
+        )
 
 
 def test_progress_bar_and_plain_lines() -> None:

@@ -17,25 +17,37 @@ void main() {
 }
 """
 
-ORIGINAL = TEMPLATE.replace("    fragColor = vec4(", """\
+ORIGINAL = TEMPLATE.replace(
+    "    fragColor = vec4(",
+    """\
     vec3 viewDir = normalize(eyePos - worldPos);
     vec3 halfway = normalize(l + viewDir);
     float specAmount = pow(max(dot(n, halfway), 0.0), shininess * 1.5);
     vec3 bumped = texture(normalMap, uv).rgb * 2.0 - 1.0;
     float rim = 1.0 - max(dot(viewDir, n), 0.0);
     rim = smoothstep(0.6, 1.0, rim) * 0.25;
-    fragColor = vec4(kSpecular * specAmount * lightColor + rim * albedo + """)
+    fragColor = vec4(kSpecular * specAmount * lightColor + rim * albedo + """,
+)
 
 # Renamed identifiers, other comments and layout: the same token stream.
-RENAMED = (ORIGINAL.replace("viewDir", "V").replace("halfway", "H")
-           .replace("specAmount", "s").replace("bumped", "nm").replace("rim", "edge")
-           .replace("    ", "\t").replace("void main() {", "// my own work!\nvoid main()\n{"))
+RENAMED = (
+    ORIGINAL.replace("viewDir", "V")
+    .replace("halfway", "H")
+    .replace("specAmount", "s")
+    .replace("bumped", "nm")
+    .replace("rim", "edge")
+    .replace("    ", "\t")
+    .replace("void main() {", "// my own work!\nvoid main()\n{")
+)
 # A small edit on top of the renaming.
 EDITED = RENAMED.replace("0.25", "0.3")
-OTHER = TEMPLATE.replace("    fragColor = vec4(", """    vec3 e = normalize(eyePos - worldPos);
+OTHER = TEMPLATE.replace(
+    "    fragColor = vec4(",
+    """    vec3 e = normalize(eyePos - worldPos);
     vec3 r = reflect(-l, n);
     float ph = pow(clamp(dot(r, e), 0.0, 1.0), shininess);
-    fragColor = vec4(ph * kSpecular * lightColor + """)
+    fragColor = vec4(ph * kSpecular * lightColor + """,
+)
 
 
 def test_comments_whitespace_and_names_are_normalized() -> None:
@@ -46,11 +58,18 @@ def test_comments_whitespace_and_names_are_normalized() -> None:
 
 
 def test_clusters_find_copies_not_independent_work() -> None:
-    sources = [("ana", ORIGINAL), ("ivan", RENAMED), ("luka", EDITED), ("mia", OTHER),
-               ("tin", TEMPLATE), ("zoe", TEMPLATE)]
+    sources = [
+        ("ana", ORIGINAL),
+        ("ivan", RENAMED),
+        ("luka", EDITED),
+        ("mia", OTHER),
+        ("tin", TEMPLATE),
+        ("zoe", TEMPLATE),
+    ]
     # Padding the cohort with independent solutions, as a real one is.
-    sources += [(f"s{i}", OTHER.replace("shininess)", f"shininess * {i}.0 + {i}.5)"))
-                for i in range(6)]
+    sources += [
+        (f"s{i}", OTHER.replace("shininess)", f"shininess * {i}.0 + {i}.5)")) for i in range(6)
+    ]
     clusters = cluster_sources(sources, template=TEMPLATE)
     found = [(c.kind, c.members) for c in clusters]
     copies = [c for c in clusters if "ana" in c.members]
@@ -64,4 +83,5 @@ def test_clusters_find_copies_not_independent_work() -> None:
 def test_exact_copies_are_identical() -> None:
     clusters = cluster_sources([("a", ORIGINAL), ("b", RENAMED), ("c", OTHER)], template=TEMPLATE)
     assert [(c.kind, c.members, c.similarity) for c in clusters] == [
-        ("identical", ("a", "b"), 1.0)], clusters
+        ("identical", ("a", "b"), 1.0)
+    ], clusters

@@ -19,8 +19,8 @@ import numpy as np
 import pytest
 
 from grader import hlsl
-from grader.gl import FloatTarget
 from grader.errors import EnvironmentProblem
+from grader.gl import FloatTarget
 
 ROOT = Path(__file__).resolve().parent.parent
 MISSING = hlsl.missing_tools()

@@ -23,51 +23,165 @@ from grader.report.moodle import (
     scaled_grade,
 )
 
-EN = ["Identifier", "Full name", "Email address", "Status", "Grade", "Maximum Grade",
-      "Grade can be changed", "Last modified (submission)", "Online text",
-      "Last modified (grade)", "Feedback comments"]
-DE = ["ID", "Vollständiger Name", "E-Mail-Adresse", "Status", "Bewertung", "Bestwertung",
-      "Bewertung kann geändert werden", "Zuletzt geändert (Abgabe)",
-      "Zuletzt geändert (Bewertung)", "Feedback als Kommentar"]
+EN = [
+    "Identifier",
+    "Full name",
+    "Email address",
+    "Status",
+    "Grade",
+    "Maximum Grade",
+    "Grade can be changed",
+    "Last modified (submission)",
+    "Online text",
+    "Last modified (grade)",
+    "Feedback comments",
+]
+DE = [
+    "ID",
+    "Vollständiger Name",
+    "E-Mail-Adresse",
+    "Status",
+    "Bewertung",
+    "Bestwertung",
+    "Bewertung kann geändert werden",
+    "Zuletzt geändert (Abgabe)",
+    "Zuletzt geändert (Bewertung)",
+    "Feedback als Kommentar",
+]
 #: A language none of our header tables knows: found by the columns' values and order.
-XX = ["Oznaka", "Puno ime", "Stanje", "Bodovi", "Najviše bodova", "Može se mijenjati",
-      "Zadnja izmjena (predaja)", "Zadnja izmjena (bodovi)", "Komentari"]
+XX = [
+    "Oznaka",
+    "Puno ime",
+    "Stanje",
+    "Bodovi",
+    "Najviše bodova",
+    "Može se mijenjati",
+    "Zadnja izmjena (predaja)",
+    "Zadnja izmjena (bodovi)",
+    "Komentari",
+]
 
 
 def _report(pid: str | None, name: str, score: float, status: str = "graded") -> dict[str, Any]:
-    return {"schema_version": 1, "exercise": "normal-mapping", "submission": f"{name}.frag",
-            "status": status, "passed": score >= 50, "score": score, "max_score": 100,
-            "checks": [{"id": "compiles", "passed": True, "score": 10, "max_score": 10,
-                        "message": "ok", "hint": ""},
-                       {"id": "specular", "passed": False, "score": 0, "max_score": 15,
-                        "message": "no highlight, \"peak\" 0.02 < 0.5", "hint": "add kSpecular"}],
-            "student": {"name": name, "participant": pid}}
+    return {
+        "schema_version": 1,
+        "exercise": "normal-mapping",
+        "submission": f"{name}.frag",
+        "status": status,
+        "passed": score >= 50,
+        "score": score,
+        "max_score": 100,
+        "checks": [
+            {
+                "id": "compiles",
+                "passed": True,
+                "score": 10,
+                "max_score": 10,
+                "message": "ok",
+                "hint": "",
+            },
+            {
+                "id": "specular",
+                "passed": False,
+                "score": 0,
+                "max_score": 15,
+                "message": 'no highlight, "peak" 0.02 < 0.5',
+                "hint": "add kSpecular",
+            },
+        ],
+        "student": {"name": name, "participant": pid},
+    }
 
 
-REPORTS = [_report("123456", "Ana Kovačević", 62.5), _report("123457", "Ivan Đurić", 66.65),
-           _report("123458", "Šime Žić", 100), _report("123459", "Crash Ćorić", 0,
-                                                        "internal_error"),
-           _report("999999", "Not Inworksheet", 50), _report(None, "Outside Moodle", 70)]
+REPORTS = [
+    _report("123456", "Ana Kovačević", 62.5),
+    _report("123457", "Ivan Đurić", 66.65),
+    _report("123458", "Šime Žić", 100),
+    _report("123459", "Crash Ćorić", 0, "internal_error"),
+    _report("999999", "Not Inworksheet", 50),
+    _report(None, "Outside Moodle", 70),
+]
 
 
 def _en_rows(maxgrade: str = "10.00", prefix: str = "Participant ") -> list[list[str]]:
     return [
-        [f"{prefix}123456", "Ana Kovačević", "ana@fer.hr", "Submitted for grading", "",
-         maxgrade, "Yes", "Monday, 2 December 2024, 10:15 AM", "", "-", ""],
-        [f"{prefix}123457", "Ivan Đurić", "ivan@fer.hr", "Submitted for grading", "3.00",
-         maxgrade, "Yes", "Tuesday, 3 December 2024, 9:01 PM", "<p>x</p>",
-         "Wednesday, 4 December 2024, 8:00 AM", "<p>old, \"quoted\" comment</p>"],
-        [f"{prefix}123458", "Šime Žić", "sime@fer.hr", "No submission", "", maxgrade, "Yes",
-         "-", "", "-", ""],
-        [f"{prefix}123459", "Crash Ćorić", "c@fer.hr", "Submitted for grading", "", maxgrade,
-         "Yes", "Monday, 2 December 2024, 10:15 AM", "", "-", ""],
-        [f"{prefix}123460", "Nema Izvještaja", "n@fer.hr", "No submission", "", maxgrade, "Yes",
-         "-", "", "-", ""],
+        [
+            f"{prefix}123456",
+            "Ana Kovačević",
+            "ana@fer.hr",
+            "Submitted for grading",
+            "",
+            maxgrade,
+            "Yes",
+            "Monday, 2 December 2024, 10:15 AM",
+            "",
+            "-",
+            "",
+        ],
+        [
+            f"{prefix}123457",
+            "Ivan Đurić",
+            "ivan@fer.hr",
+            "Submitted for grading",
+            "3.00",
+            maxgrade,
+            "Yes",
+            "Tuesday, 3 December 2024, 9:01 PM",
+            "<p>x</p>",
+            "Wednesday, 4 December 2024, 8:00 AM",
+            '<p>old, "quoted" comment</p>',
+        ],
+        [
+            f"{prefix}123458",
+            "Šime Žić",
+            "sime@fer.hr",
+            "No submission",
+            "",
+            maxgrade,
+            "Yes",
+            "-",
+            "",
+            "-",
+            "",
+        ],
+        [
+            f"{prefix}123459",
+            "Crash Ćorić",
+            "c@fer.hr",
+            "Submitted for grading",
+            "",
+            maxgrade,
+            "Yes",
+            "Monday, 2 December 2024, 10:15 AM",
+            "",
+            "-",
+            "",
+        ],
+        [
+            f"{prefix}123460",
+            "Nema Izvještaja",
+            "n@fer.hr",
+            "No submission",
+            "",
+            maxgrade,
+            "Yes",
+            "-",
+            "",
+            "-",
+            "",
+        ],
     ]
 
 
-def _write(header: list[str], rows: list[list[str]], *, quoting: int, newline: str,
-           bom: bool = False, delimiter: str = ",") -> bytes:
+def _write(
+    header: list[str],
+    rows: list[list[str]],
+    *,
+    quoting: int,
+    newline: str,
+    bom: bool = False,
+    delimiter: str = ",",
+) -> bytes:
     buf = io.StringIO()
     w = csv.writer(buf, quoting=quoting, lineterminator=newline, delimiter=delimiter)
     w.writerow(header)
@@ -75,8 +189,9 @@ def _write(header: list[str], rows: list[list[str]], *, quoting: int, newline: s
     return (("\ufeff" if bom else "") + buf.getvalue()).encode("utf-8")
 
 
-def _expected(rows: list[list[str]], gi: int, fi: int | None,
-              grades: dict[str, str]) -> list[list[str]]:
+def _expected(
+    rows: list[list[str]], gi: int, fi: int | None, grades: dict[str, str]
+) -> list[list[str]]:
     by_pid = {r["student"]["participant"]: r for r in REPORTS}
     out = []
     for row in rows:
@@ -93,17 +208,18 @@ def _expected(rows: list[list[str]], gi: int, fi: int | None,
 GRADES_10 = {"123456": "6.25", "123457": "6.67", "123458": "10.00"}
 
 
-@pytest.mark.parametrize(("quoting", "newline", "bom"), [
-    (csv.QUOTE_MINIMAL, "\n", False),  # as Moodle's CSV writer does
-    (csv.QUOTE_ALL, "\r\n", True),  # as a spreadsheet saves it
-])
-def test_english_worksheet_round_trip_is_byte_exact(quoting: int, newline: str,
-                                                    bom: bool) -> None:
+@pytest.mark.parametrize(
+    ("quoting", "newline", "bom"),
+    [
+        (csv.QUOTE_MINIMAL, "\n", False),  # as Moodle's CSV writer does
+        (csv.QUOTE_ALL, "\r\n", True),  # as a spreadsheet saves it
+    ],
+)
+def test_english_worksheet_round_trip_is_byte_exact(quoting: int, newline: str, bom: bool) -> None:
     rows = _en_rows()
     original = _write(EN, rows, quoting=quoting, newline=newline, bom=bom)
     res = fill_worksheet(original, REPORTS)
-    want = _write(EN, _expected(rows, 4, 10, GRADES_10), quoting=quoting, newline=newline,
-                  bom=bom)
+    want = _write(EN, _expected(rows, 4, 10, GRADES_10), quoting=quoting, newline=newline, bom=bom)
     assert res.data == want, res.data.decode()[:600]
     assert res.columns["grade"] == "Grade" and res.columns["feedback"] == "Feedback comments"
     assert res.filled == ["Participant 123456", "Participant 123457", "Participant 123458"]
@@ -118,52 +234,85 @@ def test_grades_scale_to_each_rows_maximum() -> None:
     rows[2][5] = "7"  # a row whose maximum has no decimals
     res = fill_worksheet(_write(EN, rows, quoting=csv.QUOTE_MINIMAL, newline="\n"), REPORTS)
     got = {r[0]: r[4] for r in csv.reader(io.StringIO(res.data.decode()))}
-    assert got["Participant 123456"] == "12.50", got   # 62.5 % of 20
-    assert got["Participant 123457"] == "13.33", got   # 66.65 % of 20 = 13.33
-    assert got["Participant 123458"] == "7", got       # 100 % of 7, as Moodle wrote it
+    assert got["Participant 123456"] == "12.50", got  # 62.5 % of 20
+    assert got["Participant 123457"] == "13.33", got  # 66.65 % of 20 = 13.33
+    assert got["Participant 123458"] == "7", got  # 100 % of 7, as Moodle wrote it
     assert got["Participant 123460"] == "", got
 
 
-@pytest.mark.parametrize(("score", "grade_max", "decimals", "want"), [
-    (66.65, 10, 2, "6.67"), (62.5, 10, 0, "6"), (62.5, 10, 1, "6.3"), (100, 10, 2, "10.00"),
-    (0, 10, 2, "0.00"), (120, 10, 2, "10.00"), (-5, 10, 2, "0.00"), (33.335, 1, 2, "0.33"),
-])
-def test_scaled_grade_rounds_half_up_within_range(score: float, grade_max: float,
-                                                  decimals: int, want: str) -> None:
+@pytest.mark.parametrize(
+    ("score", "grade_max", "decimals", "want"),
+    [
+        (66.65, 10, 2, "6.67"),
+        (62.5, 10, 0, "6"),
+        (62.5, 10, 1, "6.3"),
+        (100, 10, 2, "10.00"),
+        (0, 10, 2, "0.00"),
+        (120, 10, 2, "10.00"),
+        (-5, 10, 2, "0.00"),
+        (33.335, 1, 2, "0.33"),
+    ],
+)
+def test_scaled_grade_rounds_half_up_within_range(
+    score: float, grade_max: float, decimals: int, want: str
+) -> None:
     got = scaled_grade({"score": score, "max_score": 100}, grade_max, decimals)
     assert got == Decimal(want), (score, grade_max, decimals, got)
 
 
 def test_localized_german_worksheet() -> None:
-    rows = [[r[0].replace("Participant ", "Teilnehmer/in "), *r[1:8], *r[9:]]
-            for r in _en_rows(maxgrade="10,00")]
+    rows = [
+        [r[0].replace("Participant ", "Teilnehmer/in "), *r[1:8], *r[9:]]
+        for r in _en_rows(maxgrade="10,00")
+    ]
     original = _write(DE, rows, quoting=csv.QUOTE_MINIMAL, newline="\n")
     res = fill_worksheet(original, REPORTS)
     grades = {k: v.replace(".", ",") for k, v in GRADES_10.items()}
     want = _write(DE, _expected(rows, 4, 9, grades), quoting=csv.QUOTE_MINIMAL, newline="\n")
     assert res.data == want, res.data.decode()[:500]
-    assert res.columns == {"identifier": "ID", "fullname": "Vollständiger Name",
-                           "grade": "Bewertung", "maxgrade": "Bestwertung",
-                           "lastmodified": "Zuletzt geändert (Bewertung)",
-                           "feedback": "Feedback als Kommentar"}, res.columns
+    assert res.columns == {
+        "identifier": "ID",
+        "fullname": "Vollständiger Name",
+        "grade": "Bewertung",
+        "maxgrade": "Bestwertung",
+        "lastmodified": "Zuletzt geändert (Bewertung)",
+        "feedback": "Feedback als Kommentar",
+    }, res.columns
 
 
 def test_unknown_language_is_recognised_by_structure() -> None:
-    rows = [[r[0].replace("Participant ", "Sudionik "), r[1], r[3], r[4], "10,00", "Da", r[7],
-             r[9], r[10]] for r in _en_rows()]
+    rows = [
+        [
+            r[0].replace("Participant ", "Sudionik "),
+            r[1],
+            r[3],
+            r[4],
+            "10,00",
+            "Da",
+            r[7],
+            r[9],
+            r[10],
+        ]
+        for r in _en_rows()
+    ]
     original = _write(XX, rows, quoting=csv.QUOTE_MINIMAL, newline="\n", delimiter=";")
     res = fill_worksheet(original, REPORTS)
     grades = {k: v.replace(".", ",") for k, v in GRADES_10.items()}
-    want = _write(XX, _expected(rows, 3, None, grades), quoting=csv.QUOTE_MINIMAL,
-                  newline="\n", delimiter=";")
+    want = _write(
+        XX, _expected(rows, 3, None, grades), quoting=csv.QUOTE_MINIMAL, newline="\n", delimiter=";"
+    )
     assert res.data == want, res.data.decode()[:500]
     assert (res.columns["identifier"], res.columns["grade"], res.columns["maxgrade"]) == (
-        "Oznaka", "Bodovi", "Najviše bodova"), res.columns
+        "Oznaka",
+        "Bodovi",
+        "Najviše bodova",
+    ), res.columns
     assert any("no Feedback comments column" in w for w in res.warnings), res.warnings
     # Naming the feedback column fills it too.
     res = fill_worksheet(original, REPORTS, columns={"feedback": "Komentari"})
-    want = _write(XX, _expected(rows, 3, 8, grades), quoting=csv.QUOTE_MINIMAL, newline="\n",
-                  delimiter=";")
+    want = _write(
+        XX, _expected(rows, 3, 8, grades), quoting=csv.QUOTE_MINIMAL, newline="\n", delimiter=";"
+    )
     assert res.data == want
 
 
@@ -188,8 +337,14 @@ def test_our_grades_csv_is_a_worksheet_moodle_accepts() -> None:
     text = grades_csv(REPORTS)
     rows = list(csv.DictReader(io.StringIO(text)))
     # The three columns Moodle's importer requires, and the two it fills.
-    assert list(rows[0])[:6] == ["Identifier", "Full name", "Grade", "Maximum Grade",
-                                 "Last modified (grade)", "Feedback comments"], list(rows[0])
+    assert list(rows[0])[:6] == [
+        "Identifier",
+        "Full name",
+        "Grade",
+        "Maximum Grade",
+        "Last modified (grade)",
+        "Feedback comments",
+    ], list(rows[0])
     got = {r["Full name"]: (r["Identifier"], r["Grade"], r["Maximum Grade"]) for r in rows}
     assert got["Ana Kovačević"] == ("Participant 123456", "62.50", "100.00"), got
     assert got["Crash Ćorić"] == ("Participant 123459", "", "100.00"), got  # grader error

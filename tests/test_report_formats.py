@@ -20,21 +20,50 @@ from grader.report.summary import (
 )
 
 
-def _rep(name: str, pid: str | None, score: float, status: str = "graded",
-         folder: str | None = None, **extra: Any) -> dict[str, Any]:
+def _rep(
+    name: str,
+    pid: str | None,
+    score: float,
+    status: str = "graded",
+    folder: str | None = None,
+    **extra: Any,
+) -> dict[str, Any]:
     checks = [
-        {"id": "compiles", "passed": status == "graded", "score": 10 if status == "graded" else 0,
-         "max_score": 10, "message": "ok" if status == "graded" else "0:3: syntax error",
-         "hint": ""},
-        {"id": "specular", "passed": score >= 90, "score": 15 if score >= 90 else 0,
-         "max_score": 15, "message": f"highlight peak {score / 100:.2f} < 0.90",
-         "hint": "use kSpecular"},
+        {
+            "id": "compiles",
+            "passed": status == "graded",
+            "score": 10 if status == "graded" else 0,
+            "max_score": 10,
+            "message": "ok" if status == "graded" else "0:3: syntax error",
+            "hint": "",
+        },
+        {
+            "id": "specular",
+            "passed": score >= 90,
+            "score": 15 if score >= 90 else 0,
+            "max_score": 15,
+            "message": f"highlight peak {score / 100:.2f} < 0.90",
+            "hint": "use kSpecular",
+        },
     ]
-    return {"schema_version": 1, "exercise": "normal-mapping", "submission": f"{name}/a.frag",
-            "status": status, "passed": score >= 50, "score": score, "max_score": 100,
-            "checks": checks, "student": {"name": name, "participant": pid},
-            "batch": {"key": f"{name}_{pid}" if pid else name, "folder": folder,
-                      "ambiguous": False, "pick": "graded a.frag"}, **extra}
+    return {
+        "schema_version": 1,
+        "exercise": "normal-mapping",
+        "submission": f"{name}/a.frag",
+        "status": status,
+        "passed": score >= 50,
+        "score": score,
+        "max_score": 100,
+        "checks": checks,
+        "student": {"name": name, "participant": pid},
+        "batch": {
+            "key": f"{name}_{pid}" if pid else name,
+            "folder": folder,
+            "ambiguous": False,
+            "pick": "graded a.frag",
+        },
+        **extra,
+    }
 
 
 REPORTS = [
@@ -61,13 +90,18 @@ def test_junit_parses_with_one_testcase_per_check() -> None:
     assert root.tag == "testsuites"
     assert (root.get("tests"), root.get("failures")) == ("8", "4"), root.attrib
     suites = root.findall("testsuite")
-    assert [s.get("name") for s in suites] == ["Ana Kovačević (1)", "Ivan Đurić (2)",
-                                               "Šime Žić (3)", "Outside Moodle"]
+    assert [s.get("name") for s in suites] == [
+        "Ana Kovačević (1)",
+        "Ivan Đurić (2)",
+        "Šime Žić (3)",
+        "Outside Moodle",
+    ]
     ivan = suites[1]
     failure = ivan.find("testcase[@name='specular']/failure")
     assert failure is not None
-    assert failure.get("message") == ("score 0/15: highlight peak 0.40 < 0.90 "
-                                      "(hint: use kSpecular)"), failure.get("message")
+    assert failure.get("message") == (
+        "score 0/15: highlight peak 0.40 < 0.90 (hint: use kSpecular)"
+    ), failure.get("message")
     compile_fail = suites[2].find("testcase[@name='compiles']/failure")
     assert compile_fail is not None and "compile_error" in (compile_fail.get("message") or "")
 
@@ -83,9 +117,12 @@ def test_summary_statistics() -> None:
     assert check_pass_rates(REPORTS) == [("compiles", 3, 4), ("specular", 1, 4)]
     diags = dict(common_diagnoses(REPORTS))
     assert diags["specular: highlight peak # < #"] == 2, diags
-    md = summary_markdown(REPORTS, clusters=[{"kind": "identical", "members": ["Ana Kovačević_1",
-                                                                                "Ivan Đurić_2"],
-                                              "similarity": 1.0}])
+    md = summary_markdown(
+        REPORTS,
+        clusters=[
+            {"kind": "identical", "members": ["Ana Kovačević_1", "Ivan Đurić_2"], "similarity": 1.0}
+        ],
+    )
     assert "**4** submissions · **2** passed (50 %)" in md, md
     assert "| `specular` | 1/4 | 25 % |" in md, md
     assert "identical (similarity 1.00): Ana Kovačević (1), Ivan Đurić (2)" in md, md
@@ -97,8 +134,16 @@ def test_summary_html_is_self_contained() -> None:
     assert not re.search(r"(src|href)\s*=\s*['\"]?(https?:|//)", page), "external reference"
     assert "<script" not in page
     assert "None found." in page
-    page = summary_html(REPORTS, clusters=[{"kind": "near-identical", "similarity": 0.83,
-                                            "members": ["Ana Kovačević_1", "Ivan Đurić_2"]}])
+    page = summary_html(
+        REPORTS,
+        clusters=[
+            {
+                "kind": "near-identical",
+                "similarity": 0.83,
+                "members": ["Ana Kovačević_1", "Ivan Đurić_2"],
+            }
+        ],
+    )
     assert "Ana Kovačević (1)<br>Ivan Đurić (2)" in page, page[-800:]
 
 
@@ -106,12 +151,13 @@ def test_feedback_zip_folders_are_the_downloads() -> None:
     data = feedback_zip(feedback_entries(REPORTS, {"Ana Kovačević_1": b"<html>ana</html>"}))
     with zipfile.ZipFile(io.BytesIO(data)) as zf:
         names = zf.namelist()
-        assert zf.read("Ana Kovačević_1_assignsubmission_file/feedback.html") == \
-            b"<html>ana</html>"
+        assert zf.read("Ana Kovačević_1_assignsubmission_file/feedback.html") == b"<html>ana</html>"
         assert all(i.flag_bits & 0x800 for i in zf.infolist() if not i.filename.isascii())
-    assert names == ["Ana Kovačević_1_assignsubmission_file/feedback.html",
-                     "Ivan Đurić_2_assignsubmission_file_/feedback.html",
-                     "Šime Žić_3_assignsubmission_file/feedback.html"], names
+    assert names == [
+        "Ana Kovačević_1_assignsubmission_file/feedback.html",
+        "Ivan Đurić_2_assignsubmission_file_/feedback.html",
+        "Šime Žić_3_assignsubmission_file/feedback.html",
+    ], names
     for name in names:  # what Moodle's importer does with each path
         first = name.split("/")[0]
         info = first.split("_", 4)
@@ -120,7 +166,10 @@ def test_feedback_zip_folders_are_the_downloads() -> None:
 
 def test_feedback_folder_never_breaks_moodles_split() -> None:
     assert feedback_folder("Ana_Marija Kos", "12") == "Ana Marija Kos_12_assignsubmission_file"
-    assert feedback_folder("X", "12", "Other_99_assignsubmission_file") == \
-        "X_12_assignsubmission_file"
-    assert feedback_folder("X", "12", "X_12_assignsubmission_onlinetext") == \
-        "X_12_assignsubmission_onlinetext"
+    assert (
+        feedback_folder("X", "12", "Other_99_assignsubmission_file") == "X_12_assignsubmission_file"
+    )
+    assert (
+        feedback_folder("X", "12", "X_12_assignsubmission_onlinetext")
+        == "X_12_assignsubmission_onlinetext"
+    )

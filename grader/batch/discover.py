@@ -288,7 +288,11 @@ def parse_moodle_part(part: str) -> MoodlePart | None:
     if m:
         rest = m.group("rest")
         return MoodlePart(
-            m.group("name"), m.group("id"), m.group("type"), m.group("plugin"), rest or "",
+            m.group("name"),
+            m.group("id"),
+            m.group("type"),
+            m.group("plugin"),
+            rest or "",
             rest is not None,
         )
     return None
@@ -317,8 +321,10 @@ def _strip_wrappers(entries: list[_Entry], *, is_zip: bool) -> list[_Entry]:
     folder given as PATH holding a single folder is taken as one student's folder.
     """
     while entries:
-        if any(e.kind == "dir" and len(e.parts) == 1 for e in entries) and len(
-                {e.parts[0] for e in entries}) == 1:
+        if (
+            any(e.kind == "dir" and len(e.parts) == 1 for e in entries)
+            and len({e.parts[0] for e in entries}) == 1
+        ):
             entries = [e for e in entries if not (e.kind == "dir" and len(e.parts) == 1)]
         firsts = {e.parts[0] for e in entries}
         if len(firsts) != 1 or any(len(e.parts) < 2 for e in entries):
@@ -329,8 +335,7 @@ def _strip_wrappers(entries: list[_Entry], *, is_zip: bool) -> list[_Entry]:
         moodle_inside = any(parse_moodle_part(c) is not None for c in children)
         if not (moodle_inside or (is_zip and len(children) > 1)):
             return entries
-        entries = [_Entry(e.parts[1:], e.size, e.read, e.kind) for e in entries
-                   if len(e.parts) > 1]
+        entries = [_Entry(e.parts[1:], e.size, e.read, e.kind) for e in entries if len(e.parts) > 1]
     return entries
 
 
@@ -361,11 +366,17 @@ def discover(path: Path, *, exclude: Path | None = None) -> tuple[Discovery, Cal
         known = {s.name for s in subs}
         for child in sorted(path.iterdir()):
             name = unicodedata.normalize("NFC", child.name)
-            if (child.is_dir() and not child.is_symlink() and name not in known
-                    and not _is_junk((name,)) and not name.startswith(".")
-                    and (exclude is None or child.resolve() != exclude.resolve())):
-                subs.append(Submission(key=student_key(name), name=name, participant=None,
-                                       folder=name))
+            if (
+                child.is_dir()
+                and not child.is_symlink()
+                and name not in known
+                and not _is_junk((name,))
+                and not name.startswith(".")
+                and (exclude is None or child.resolve() != exclude.resolve())
+            ):
+                subs.append(
+                    Submission(key=student_key(name), name=name, participant=None, folder=name)
+                )
         subs.sort(key=lambda s: _sort_text(s.name))
     return Discovery(subs, layout, warnings), closer
 
@@ -387,7 +398,7 @@ def _group(entries: list[_Entry], warnings: list[str]) -> tuple[list[Submission]
                 folder = f"{mp.name}_{mp.participant}_{mp.plugintype}_{mp.plugin}"
                 layouts.add("moodle-flat")
             else:
-                rel = "/".join(((mp.rest,) if mp.rest else ()) + e.parts[i + 1:])
+                rel = "/".join(((mp.rest,) if mp.rest else ()) + e.parts[i + 1 :])
                 folder = part
                 layouts.add("moodle-3.x" if mp.trailing_underscore else "moodle-4.1")
             ident = (unicodedata.normalize("NFC", mp.name), mp.participant)
@@ -398,8 +409,9 @@ def _group(entries: list[_Entry], warnings: list[str]) -> tuple[list[Submission]
             elif mp.plugin == "file" and sub.folder and "_onlinetext" in sub.folder:
                 sub.folder = folder  # prefer the file plugin's folder for feedback.zip
             if e.kind != "dir":
-                sub.files.append(StudentFile(rel, e.size, e.read, mp.plugin, "/".join(e.parts),
-                                             e.kind == "link"))
+                sub.files.append(
+                    StudentFile(rel, e.size, e.read, mp.plugin, "/".join(e.parts), e.kind == "link")
+                )
             break
         else:
             others.append(e)
@@ -420,8 +432,9 @@ def _group(entries: list[_Entry], warnings: list[str]) -> tuple[list[Submission]
             if e.kind == "dir":
                 ident, folder = (e.parts[0], None), e.parts[0]
                 if ident not in by_key:
-                    by_key[ident] = Submission(key="", name=e.parts[0], participant=None,
-                                               folder=folder)
+                    by_key[ident] = Submission(
+                        key="", name=e.parts[0], participant=None, folder=folder
+                    )
                 continue
             if len(e.parts) == 1:
                 stem = PurePosixPath(e.parts[0]).stem or e.parts[0]
@@ -436,8 +449,9 @@ def _group(entries: list[_Entry], warnings: list[str]) -> tuple[list[Submission]
             if sub is None:
                 sub = Submission(key="", name=ident[0], participant=None, folder=folder)
                 by_key[ident] = sub
-            sub.files.append(StudentFile(rel, e.size, e.read, None, "/".join(e.parts),
-                                         e.kind == "link"))
+            sub.files.append(
+                StudentFile(rel, e.size, e.read, None, "/".join(e.parts), e.kind == "link")
+            )
 
     subs = sorted(by_key.values(), key=lambda s: (_sort_text(s.name), s.participant or ""))
     seen: set[str] = set()

@@ -12,8 +12,26 @@ import html
 import re
 from html.parser import HTMLParser
 
-_BLOCK = {"p", "div", "pre", "li", "ul", "ol", "h1", "h2", "h3", "h4", "h5", "h6", "tr",
-          "table", "blockquote", "section", "article", "code_block"}
+_BLOCK = {
+    "p",
+    "div",
+    "pre",
+    "li",
+    "ul",
+    "ol",
+    "h1",
+    "h2",
+    "h3",
+    "h4",
+    "h5",
+    "h6",
+    "tr",
+    "table",
+    "blockquote",
+    "section",
+    "article",
+    "code_block",
+}
 _SKIP = {"script", "style", "head", "title"}
 _INVISIBLE = dict.fromkeys(map(ord, "\u200b\u200c\u200d\u2060\ufeff"), None)
 _SPACES = {ord("\u00a0"): " ", ord("\u2009"): " ", ord("\u202f"): " ", ord("\u2003"): " "}

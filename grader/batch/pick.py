@@ -95,8 +95,12 @@ def pick_shader(sub: Submission, exercise: str) -> Pick:
             skipped.append((f.path, "is not a shader file type"))
             continue
         if f.size > MAX_FILE_BYTES:
-            skipped.append((f.path, f"is {_fmt_size(f.size)}, larger than the "
-                                    f"{_fmt_size(MAX_FILE_BYTES)} limit"))
+            skipped.append(
+                (
+                    f.path,
+                    f"is {_fmt_size(f.size)}, larger than the {_fmt_size(MAX_FILE_BYTES)} limit",
+                )
+            )
             continue
         try:
             data = _read(f)
@@ -151,8 +155,9 @@ def pick_shader(sub: Submission, exercise: str) -> Pick:
     names = tuple(c.path for c in cands)
     if rivals:
         listed = ", ".join([best.path, *(c.path for c in rivals)])
-        reason = (f"{len(rivals) + 1} different files look equally likely ({listed}); "
-                  f"graded {best.path}")
+        reason = (
+            f"{len(rivals) + 1} different files look equally likely ({listed}); graded {best.path}"
+        )
         return Pick(best.path, best.data, digest, reason, True, names, tuple(skipped))
     reason = f"graded {best.path}"
     if len(cands) > 1:

@@ -276,8 +276,15 @@ class WorkerPool:
                 self._kill(w)
                 self.respawns += 1
                 if job is not None and on_outcome is not None:
-                    on_outcome(Outcome(job, "timeout", None,
-                                       f"grading took longer than {self.timeout:g} s", elapsed))
+                    on_outcome(
+                        Outcome(
+                            job,
+                            "timeout",
+                            None,
+                            f"grading took longer than {self.timeout:g} s",
+                            elapsed,
+                        )
+                    )
                 continue
             if kind == "oversize":
                 self._kill(w)
@@ -305,9 +312,15 @@ class WorkerPool:
         if job.attempts < 2 and pending is not None:
             pending.appendleft(job)  # once more, on a fresh worker
         elif on_outcome is not None:
-            on_outcome(Outcome(job, "crash", None,
-                               f"{why} while grading this submission, {job.attempts} times",
-                               elapsed))
+            on_outcome(
+                Outcome(
+                    job,
+                    "crash",
+                    None,
+                    f"{why} while grading this submission, {job.attempts} times",
+                    elapsed,
+                )
+            )
 
     def _on_message(
         self,
@@ -349,8 +362,9 @@ class WorkerPool:
         self._kill(w)
         self.respawns += 1
         if job is not None:
-            self._retry_or_fail(job, "the worker sent an invalid reply", elapsed, pending,
-                                on_outcome)
+            self._retry_or_fail(
+                job, "the worker sent an invalid reply", elapsed, pending, on_outcome
+            )
 
     def _dispatch(self, w: _Worker, job: Job) -> bool:
         job.attempts += 1

@@ -63,8 +63,10 @@ class Progress:
     def _text(self) -> str:
         eta = self.eta()
         eta_s = _fmt_eta(eta) if eta is not None else "--:--"
-        return (f"{self.done}/{self.total} done · {self.graded} graded · {self.cached} cached · "
-                f"{self.failed} failed · ETA {eta_s}")
+        return (
+            f"{self.done}/{self.total} done · {self.graded} graded · {self.cached} cached · "
+            f"{self.failed} failed · ETA {eta_s}"
+        )
 
     def _show(self, final: bool = False) -> None:
         if self.mode == "off":
@@ -90,6 +92,7 @@ class Progress:
         if self.mode == "bar":
             self._show(final=True)
         elif self.mode == "lines":
-            self.stream.write(f"batch: {self._text().replace(' · ETA --:--', '')}"
-                              f" in {elapsed:.1f} s\n")
+            self.stream.write(
+                f"batch: {self._text().replace(' · ETA --:--', '')} in {elapsed:.1f} s\n"
+            )
             self.stream.flush()

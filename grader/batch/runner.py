@@ -47,10 +47,25 @@ FAILED = ("timeout", "invalid_input", "internal_error")
 
 #: SPEC §4 check ids, for a failure report when the core's ``failure_report`` is unavailable.
 _SPEC_CHECKS = {
-    "normal-mapping": ("compiles", "finite_output", "base_lighting", "normal_map", "specular",
-                       "specular_view_dependent", "image_match"),
-    "shadow-mapping": ("compiles", "finite_output", "spotlight", "shadows_present",
-                       "shadow_placement", "shadow_ambient_only", "no_acne", "image_match"),
+    "normal-mapping": (
+        "compiles",
+        "finite_output",
+        "base_lighting",
+        "normal_map",
+        "specular",
+        "specular_view_dependent",
+        "image_match",
+    ),
+    "shadow-mapping": (
+        "compiles",
+        "finite_output",
+        "spotlight",
+        "shadows_present",
+        "shadow_placement",
+        "shadow_ambient_only",
+        "no_acne",
+        "image_match",
+    ),
 }
 
 FailureReport = Callable[..., dict[str, Any]]
@@ -77,6 +92,7 @@ class BatchResult:
 
 
 # -- small utilities --------------------------------------------------------------------------
+
 
 def atomic_write(path: Path, data: bytes | str) -> None:
     """Write ``path`` so that it is either the old or the new content, even on a crash."""
@@ -144,8 +160,11 @@ def validate_report(obj: Any, *, exercise: str, submission: str) -> dict[str, An
     for c in checks:
         if not isinstance(c, dict) or not isinstance(c.get("id"), str):
             raise ValueError(f"a check without an id: {str(c)[:80]}")
-        if not isinstance(c.get("passed"), bool) or not _is_num(c.get("score")) \
-                or not _is_num(c.get("max_score")):
+        if (
+            not isinstance(c.get("passed"), bool)
+            or not _is_num(c.get("score"))
+            or not _is_num(c.get("max_score"))
+        ):
             raise ValueError(f"check {c['id']!r} lacks passed/score/max_score")
     rep["schema_version"] = 1
     rep["exercise"] = exercise
@@ -153,13 +172,22 @@ def validate_report(obj: Any, *, exercise: str, submission: str) -> dict[str, An
     return rep
 
 
-def _fallback_failure_report(*, exercise: str, submission: str, status: str,
-                             message: str) -> dict[str, Any]:
+def _fallback_failure_report(
+    *, exercise: str, submission: str, status: str, message: str
+) -> dict[str, Any]:
     return {
-        "schema_version": 1, "exercise": exercise, "submission": submission, "status": status,
-        "passed": False, "score": 0, "max_score": 100, "message": message,
-        "checks": [{"id": cid, "passed": False, "score": 0, "max_score": 0, "message": message,
-                    "hint": ""} for cid in _SPEC_CHECKS.get(exercise, ())],
+        "schema_version": 1,
+        "exercise": exercise,
+        "submission": submission,
+        "status": status,
+        "passed": False,
+        "score": 0,
+        "max_score": 100,
+        "message": message,
+        "checks": [
+            {"id": cid, "passed": False, "score": 0, "max_score": 0, "message": message, "hint": ""}
+            for cid in _SPEC_CHECKS.get(exercise, ())
+        ],
     }
 
 
@@ -174,14 +202,19 @@ def resolve_failure_report(factory: str) -> FailureReport:
     return _fallback_failure_report
 
 
-def _make_failure(fr: FailureReport, *, exercise: str, submission: str, status: str,
-                  message: str) -> dict[str, Any]:
+def _make_failure(
+    fr: FailureReport, *, exercise: str, submission: str, status: str, message: str
+) -> dict[str, Any]:
     try:
-        rep = validate_report(fr(exercise=exercise, submission=submission, status=status,
-                                 message=message), exercise=exercise, submission=submission)
+        rep = validate_report(
+            fr(exercise=exercise, submission=submission, status=status, message=message),
+            exercise=exercise,
+            submission=submission,
+        )
     except Exception:
-        rep = _fallback_failure_report(exercise=exercise, submission=submission, status=status,
-                                       message=message)
+        rep = _fallback_failure_report(
+            exercise=exercise, submission=submission, status=status, message=message
+        )
     rep.setdefault("message", message)
     return rep
 
@@ -214,6 +247,7 @@ class _DirLock:
 
 # -- the batch ---------------------------------------------------------------------------------
 
+
 @dataclass
 class _Item:
     sub: Submission
@@ -231,8 +265,14 @@ def _origin(sub: Submission, path: str | None) -> str:
     return sub.folder or sub.key
 
 
-def _decorate(item: _Item, rep: dict[str, Any], *, cache_key: str, grader_key: str | None,
-              seconds: float | None) -> dict[str, Any]:
+def _decorate(
+    item: _Item,
+    rep: dict[str, Any],
+    *,
+    cache_key: str,
+    grader_key: str | None,
+    seconds: float | None,
+) -> dict[str, Any]:
     sub, pick = item.sub, item.pick
     rep["student"] = {"name": sub.name, "participant": sub.participant}
     rep["batch"] = {
@@ -334,25 +374,44 @@ def run_batch(
         discovery, close_input = discover(path, exclude=out)
         try:
             items, prints = _pick_all(discovery.submissions, exercise)
-            result = _grade(items, exercise=exercise, reports_dir=reports_dir, html_dir=html_dir,
-                            tmp_html=tmp_html, jobs=jobs, timeout=timeout, progress=progress,
-                            factory=grader_factory, size=size, rubric=rubric, log_dir=out / "logs")
+            result = _grade(
+                items,
+                exercise=exercise,
+                reports_dir=reports_dir,
+                html_dir=html_dir,
+                tmp_html=tmp_html,
+                jobs=jobs,
+                timeout=timeout,
+                progress=progress,
+                factory=grader_factory,
+                size=size,
+                rubric=rubric,
+                log_dir=out / "logs",
+            )
         finally:
             close_input()
         reports = [it.report for it in items if it.report is not None]
         clusters = find_clusters(prints, template=_template(exercise))
-        paths, ws_warnings = _write_outputs(out, exercise, reports, clusters, worksheet,
-                                            discovery.layout, discovery.warnings)
+        paths, ws_warnings = _write_outputs(
+            out, exercise, reports, clusters, worksheet, discovery.layout, discovery.warnings
+        )
         shutil.rmtree(out / ".work", ignore_errors=True)
 
     graded, cached = result
     failed = sum(1 for r in reports if r.get("status") in FAILED)
     return BatchResult(
-        total=len(items), graded=graded, cached=cached, failed=failed,
-        seconds=time.monotonic() - t0, out=out, paths=paths, layout=discovery.layout,
+        total=len(items),
+        graded=graded,
+        cached=cached,
+        failed=failed,
+        seconds=time.monotonic() - t0,
+        out=out,
+        paths=paths,
+        layout=discovery.layout,
         warnings=tuple(discovery.warnings),
         ambiguous=tuple(it.sub.key for it in items if it.pick.ambiguous),
-        clusters=tuple(clusters), worksheet_warnings=tuple(ws_warnings),
+        clusters=tuple(clusters),
+        worksheet_warnings=tuple(ws_warnings),
     )
 
 
@@ -369,9 +428,19 @@ def _pick_all(subs: list[Submission], exercise: str) -> tuple[list[_Item], dict[
 
 
 def _grade(
-    items: list[_Item], *, exercise: str, reports_dir: Path, html_dir: Path, tmp_html: Path,
-    jobs: int | None, timeout: float, progress: bool | None, factory: str, size: int | None,
-    rubric: Path | None, log_dir: Path,
+    items: list[_Item],
+    *,
+    exercise: str,
+    reports_dir: Path,
+    html_dir: Path,
+    tmp_html: Path,
+    jobs: int | None,
+    timeout: float,
+    progress: bool | None,
+    factory: str,
+    size: int | None,
+    rubric: Path | None,
+    log_dir: Path,
 ) -> tuple[int, int]:
     bar = Progress.auto(len(items), progress)
     failure = resolve_failure_report(factory)
@@ -409,37 +478,71 @@ def _grade(
         if item.pick.source is not None:
             to_grade.append(item)
             continue
-        item.cache_key = _sha({"v": CACHE_VERSION, "exercise": exercise, "why": item.pick.reason,
-                               "files": [(f.path, f.size) for f in item.sub.files]})
+        item.cache_key = _sha(
+            {
+                "v": CACHE_VERSION,
+                "exercise": exercise,
+                "why": item.pick.reason,
+                "files": [(f.path, f.size) for f in item.sub.files],
+            }
+        )
         current = _load_current(reports_dir / f"{item.sub.key}.json", item.cache_key)
         if current is not None:
             reuse(item, current)
             continue
-        rep = _make_failure(failure, exercise=exercise, submission=item.submission,
-                            status="invalid_input", message=item.pick.reason)
-        finish(item, _decorate(item, rep, cache_key=item.cache_key, grader_key=None,
-                               seconds=None), html_tmp=None)
+        rep = _make_failure(
+            failure,
+            exercise=exercise,
+            submission=item.submission,
+            status="invalid_input",
+            message=item.pick.reason,
+        )
+        finish(
+            item,
+            _decorate(item, rep, cache_key=item.cache_key, grader_key=None, seconds=None),
+            html_tmp=None,
+        )
     if not to_grade:
         bar.finish()
         return counts["graded"], counts["cached"]
 
     # 2. Start the workers: the first ready one tells the Grader's cache key.
     n = min(jobs or _cpu_count(), len(to_grade))
-    with WorkerPool(factory=factory, exercise=exercise, workers=n, timeout=timeout, size=size,
-                    rubric=rubric, log_dir=log_dir) as pool:
+    with WorkerPool(
+        factory=factory,
+        exercise=exercise,
+        workers=n,
+        timeout=timeout,
+        size=size,
+        rubric=rubric,
+        log_dir=log_dir,
+    ) as pool:
         grader_key = pool.wait_cache_key()
         pending: list[Job] = []
         by_id: dict[str, _Item] = {}
         for item in to_grade:
-            item.cache_key = _sha({"v": CACHE_VERSION, "exercise": exercise, "grader": grader_key,
-                                   "source": item.pick.sha256, "file": item.submission})
+            item.cache_key = _sha(
+                {
+                    "v": CACHE_VERSION,
+                    "exercise": exercise,
+                    "grader": grader_key,
+                    "source": item.pick.sha256,
+                    "file": item.submission,
+                }
+            )
             current = _load_current(reports_dir / f"{item.sub.key}.json", item.cache_key)
             if current is not None:
                 reuse(item, current)
                 continue
             by_id[item.sub.key] = item
-            pending.append(Job(item.sub.key, item.pick.source or b"", item.submission,
-                               tmp_html / f"{item.sub.key}.html"))
+            pending.append(
+                Job(
+                    item.sub.key,
+                    item.pick.source or b"",
+                    item.submission,
+                    tmp_html / f"{item.sub.key}.html",
+                )
+            )
 
         def on_outcome(o: Outcome) -> None:
             item = by_id[o.job.id]
@@ -451,17 +554,29 @@ def _grade(
                     status, message = "internal_error", f"the grader returned a bad report: {exc}"
             elif o.kind == "timeout":
                 status = "timeout"
-                message = (f"grading was stopped after {timeout:g} s: the shader takes too "
-                           "long to render (an endless or very long loop?)")
+                message = (
+                    f"grading was stopped after {timeout:g} s: the shader takes too "
+                    "long to render (an endless or very long loop?)"
+                )
             elif o.kind == "crash":
                 status, message = "internal_error", o.message
             else:
                 status, message = "internal_error", f"the grader failed: {o.message}"
             if rep is None:
-                rep = _make_failure(failure, exercise=exercise, submission=item.submission,
-                                    status=status, message=message)
-            finish(item, _decorate(item, rep, cache_key=item.cache_key, grader_key=grader_key,
-                                   seconds=o.seconds), html_tmp=o.job.html)
+                rep = _make_failure(
+                    failure,
+                    exercise=exercise,
+                    submission=item.submission,
+                    status=status,
+                    message=message,
+                )
+            finish(
+                item,
+                _decorate(
+                    item, rep, cache_key=item.cache_key, grader_key=grader_key, seconds=o.seconds
+                ),
+                html_tmp=o.job.html,
+            )
 
         if pending:
             bar.start_grading()
@@ -471,8 +586,13 @@ def _grade(
 
 
 def _write_outputs(
-    out: Path, exercise: str, reports: list[dict[str, Any]], clusters: list[Cluster],
-    worksheet: Path | None, layout: str, warnings: list[str],
+    out: Path,
+    exercise: str,
+    reports: list[dict[str, Any]],
+    clusters: list[Cluster],
+    worksheet: Path | None,
+    layout: str,
+    warnings: list[str],
 ) -> tuple[dict[str, Path], list[str]]:
     from grader.report import gradescope, junit, moodle, summary
 
@@ -490,9 +610,14 @@ def _write_outputs(
         except moodle.WorksheetError as exc:
             raise GraderError(f"{worksheet}: {exc}") from exc
         atomic_write(paths["grades"], filled.data)
-        ws_warnings = filled.warnings + filled.skipped + [
-            f"participant {p} has a report but no row in the worksheet"
-            for p in filled.not_in_worksheet]
+        ws_warnings = (
+            filled.warnings
+            + filled.skipped
+            + [
+                f"participant {p} has a report but no row in the worksheet"
+                for p in filled.not_in_worksheet
+            ]
+        )
     else:
         atomic_write(paths["grades"], moodle.grades_csv(reports))
 
@@ -516,8 +641,17 @@ def _write_outputs(
     paths["summary_html"] = out / "summary.html"
     atomic_write(paths["summary_html"], summary.summary_html(reports, clusters=cl))
     paths["batch"] = out / "batch.json"
-    atomic_write(paths["batch"], _json({
-        "exercise": exercise, "layout": layout, "submissions": len(reports),
-        "warnings": warnings, "worksheet_warnings": ws_warnings, "clusters": cl,
-    }))
+    atomic_write(
+        paths["batch"],
+        _json(
+            {
+                "exercise": exercise,
+                "layout": layout,
+                "submissions": len(reports),
+                "warnings": warnings,
+                "worksheet_warnings": ws_warnings,
+                "clusters": cl,
+            }
+        ),
+    )
     return paths, ws_warnings

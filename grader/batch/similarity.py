@@ -86,8 +86,9 @@ def _norm_number(tok: str) -> str:
 
 
 def _stable_hash(parts: tuple[str, ...]) -> int:
-    return int.from_bytes(hashlib.blake2b("\x1f".join(parts).encode(), digest_size=8).digest(),
-                          "big")
+    return int.from_bytes(
+        hashlib.blake2b("\x1f".join(parts).encode(), digest_size=8).digest(), "big"
+    )
 
 
 @dataclass(frozen=True)
@@ -101,8 +102,9 @@ class Fingerprint:
 
 def fingerprint(source: str | bytes) -> Fingerprint:
     toks = normalized_tokens(source)
-    grams = frozenset(_stable_hash(tuple(toks[i:i + SHINGLE]))
-                      for i in range(max(0, len(toks) - SHINGLE + 1)))
+    grams = frozenset(
+        _stable_hash(tuple(toks[i : i + SHINGLE])) for i in range(max(0, len(toks) - SHINGLE + 1))
+    )
     return Fingerprint(_stable_hash(tuple(toks)), grams, len(toks))
 
 
@@ -115,8 +117,11 @@ class Cluster:
     similarity: float
 
     def to_dict(self) -> dict[str, object]:
-        return {"kind": self.kind, "members": list(self.members),
-                "similarity": round(self.similarity, 3)}
+        return {
+            "kind": self.kind,
+            "members": list(self.members),
+            "similarity": round(self.similarity, 3),
+        }
 
 
 def find_clusters(
@@ -160,8 +165,7 @@ def find_clusters(
         for g in prints[k].shingles - base:
             df[g] += 1
     limit = max(2, int(common_fraction * len(keys)))
-    distinct = {k: frozenset(g for g in prints[k].shingles - base if df[g] <= limit)
-                for k in keys}
+    distinct = {k: frozenset(g for g in prints[k].shingles - base if df[g] <= limit) for k in keys}
     index: dict[int, list[str]] = defaultdict(list)
     for k in keys:
         if len(distinct[k]) >= min_distinctive:
@@ -170,7 +174,7 @@ def find_clusters(
     shared: dict[tuple[str, str], int] = defaultdict(int)
     for members in index.values():
         for i, a in enumerate(members):
-            for b in members[i + 1:]:
+            for b in members[i + 1 :]:
                 shared[(a, b)] += 1
     sims: dict[tuple[str, str], float] = {}
     for (a, b), n in shared.items():
@@ -186,20 +190,25 @@ def find_clusters(
     for members in groups.values():
         if len(members) < 2:
             continue
-        all_identical = all(m in identical for m in members) and len(
-            {prints[m].stream for m in members}) == 1
+        all_identical = (
+            all(m in identical for m in members) and len({prints[m].stream for m in members}) == 1
+        )
         inner = [s for (a, b), s in sims.items() if a in members and b in members]
         sim = 1.0 if all_identical else (min(inner) if inner else 1.0)
-        clusters.append(Cluster("identical" if all_identical else "near-identical",
-                                tuple(members), sim))
+        clusters.append(
+            Cluster("identical" if all_identical else "near-identical", tuple(members), sim)
+        )
     clusters.sort(key=lambda c: (-len(c.members), -c.similarity, c.members))
     return clusters
 
 
 def cluster_sources(
-    sources: Iterable[tuple[str, str | bytes]], *, template: str | bytes | None = None,
+    sources: Iterable[tuple[str, str | bytes]],
+    *,
+    template: str | bytes | None = None,
     threshold: float = 0.7,
 ) -> list[Cluster]:
     """Convenience: fingerprint ``(key, source)`` pairs and cluster them."""
-    return find_clusters({k: fingerprint(s) for k, s in sources}, template=template,
-                         threshold=threshold)
+    return find_clusters(
+        {k: fingerprint(s) for k, s in sources}, template=template, threshold=threshold
+    )

@@ -93,8 +93,14 @@ def main(argv: list[str] | None = None) -> int:
         grader = factory(exercise=args.exercise, size=args.size, rubric=args.rubric)
         cache_key = str(getattr(grader, "cache_key", ""))
     except BaseException as exc:  # anything: report it, the parent decides
-        _send(proto, {"type": "fatal", "message": f"{type(exc).__name__}: {exc}",
-                      "traceback": traceback.format_exc()})
+        _send(
+            proto,
+            {
+                "type": "fatal",
+                "message": f"{type(exc).__name__}: {exc}",
+                "traceback": traceback.format_exc(),
+            },
+        )
         return 3
     _send(proto, {"type": "ready", "cache_key": cache_key, "pid": os.getpid()})
 
@@ -110,9 +116,15 @@ def main(argv: list[str] | None = None) -> int:
                 report = grader.grade(source=source, submission=req["submission"], html=html)
                 _send(proto, {"type": "result", "id": rid, "report": report})
             except Exception as exc:
-                _send(proto, {"type": "error", "id": rid,
-                              "message": f"{type(exc).__name__}: {exc}",
-                              "traceback": traceback.format_exc()})
+                _send(
+                    proto,
+                    {
+                        "type": "error",
+                        "id": rid,
+                        "message": f"{type(exc).__name__}: {exc}",
+                        "traceback": traceback.format_exc(),
+                    },
+                )
     finally:
         with contextlib.suppress(Exception):
             grader.close()

@@ -1,7 +1,8 @@
 """The checks of SPEC §4: one module per check id, each ``measure(ev, params) -> Measure``.
 
 A check module declares ``EXERCISES``, ``HIGHER_IS_BETTER``, ``PARAMS`` (defaults of its
-rubric parameters), ``TITLE`` and ``HINT``. Checks never touch GL: they get arrays (Evidence).
+rubric parameters), ``TITLE`` and ``HINT``; ``measure`` also gets the rubric's ``pass``
+threshold in ``params``, so its message can say which side the value is on. Checks never touch GL: they get arrays (Evidence).
 Adding a check = one module here + one entry in each rubric that uses it.
 """
 
@@ -18,10 +19,25 @@ from grader.scene import Pose, Scene
 
 #: SPEC §4 order, which is also the report's order.
 ORDER = {
-    "normal-mapping": ("compiles", "finite_output", "base_lighting", "normal_map", "specular",
-                       "specular_view_dependent", "image_match"),
-    "shadow-mapping": ("compiles", "finite_output", "spotlight", "shadows_present",
-                       "shadow_placement", "shadow_ambient_only", "no_acne", "image_match"),
+    "normal-mapping": (
+        "compiles",
+        "finite_output",
+        "base_lighting",
+        "normal_map",
+        "specular",
+        "specular_view_dependent",
+        "image_match",
+    ),
+    "shadow-mapping": (
+        "compiles",
+        "finite_output",
+        "spotlight",
+        "shadows_present",
+        "shadow_placement",
+        "shadow_ambient_only",
+        "no_acne",
+        "image_match",
+    ),
 }
 
 
@@ -52,7 +68,7 @@ class Evidence:
     refs: dict[str, RenderSet]
     template: RenderSet
     gbuffer: dict[str, np.ndarray]  # pose name -> analysis.frag output
-    cache: dict[str, Any] = field(default_factory=dict)  # masks shared between checks
+    cache: dict[tuple[Any, ...], Any] = field(default_factory=dict)  # shared between checks
 
     def uniform(self, variant: str, name: str) -> Any:
         return self.scene.variants[variant].get(name, self.scene.uniforms[name])
@@ -69,3 +85,26 @@ class Measure:
     message: str
     metrics: dict[str, Any] = field(default_factory=dict)
     hint: str | None = None  # overrides the module's HINT when the failure has a clearer cause
+
+
+def closest_reference(ev: Evidence, variant: str = "full") -> str:
+    """The reference whose renders are nearest the student's (mean absolute difference)."""
+    from grader import metrics
+
+    key = ("closest", variant)
+    if key not in ev.cache:
+
+        def err(name: str) -> float:
+            return float(
+                np.mean(
+                    [
+                        metrics.abs_diff(
+                            ev.student.at(variant, p), ev.refs[name].at(variant, p)
+                        ).mean()
+                        for p in ev.canonical
+                    ]
+                )
+            )
+
+        ev.cache[key] = min(ev.refs, key=err) if len(ev.refs) > 1 else next(iter(ev.refs))
+    return str(ev.cache[key])

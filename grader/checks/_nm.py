@@ -14,16 +14,19 @@ SHADING_LIT = 0.05  # reference shading max(n.l, 0) above which a pixel counts a
 def albedo(ev: Evidence, pose: Pose) -> np.ndarray:
     """Surface colour per pixel, from a reference's ambient-only render (kAmbient * albedo)."""
     ref = next(iter(ev.refs.values()))
-    return np.asarray(metrics.finite(ref.at("ambient", pose))[..., :3] / ev.uniform("ambient", "kAmbient"))
+    return np.asarray(
+        metrics.finite(ref.at("ambient", pose))[..., :3] / ev.uniform("ambient", "kAmbient")
+    )
 
 
 def shading(ev: Evidence, renders: RenderSet, pose: Pose) -> np.ndarray:
     """The diffuse factor max(n.l, 0) a shader applied: (diffuse - ambient) / (kD * albedo * light)."""
     key = ("shading", id(renders), pose.name)
     if key not in ev.cache:
-        d = metrics.finite(renders.at("diffuse", pose))[..., :3] - metrics.finite(
-            renders.at("ambient", pose)
-        )[..., :3]
+        d = (
+            metrics.finite(renders.at("diffuse", pose))[..., :3]
+            - metrics.finite(renders.at("ambient", pose))[..., :3]
+        )
         light = np.array(ev.uniform("diffuse", "lightColor"), np.float32)
         base = albedo(ev, pose) * ev.uniform("diffuse", "kDiffuse") * light
         lum_base = base @ metrics.LUMA

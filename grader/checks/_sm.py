@@ -45,7 +45,9 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
         direct = unshadowed - ambient
         covered = g[..., 3] > 0.5
         cone = covered & (g[..., 1] > SPOT_MIN) & (g[..., 2] > NDOTL_MIN) & (direct > DIFFUSE_MIN)
-        darkening = (unshadowed - metrics.luminance(ev.student.at("full", pose))) / np.maximum(direct, 1e-3)
+        darkening = (unshadowed - metrics.luminance(ev.student.at("full", pose))) / np.maximum(
+            direct, 1e-3
+        )
         ev.cache[key] = Masks(
             cone=cone,
             ref_shadow=cone & (g[..., 0] < SHADOWED_BELOW),

@@ -19,15 +19,18 @@ EXERCISES = ("normal-mapping",)
 HIGHER_IS_BETTER = False
 PARAMS: dict[str, float] = {}
 TITLE = "Ambient and diffuse terms"
-HINT = ("Keep the template's ambient and diffuse terms: kAmbient * albedo + "
-        "kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor, with albedo = texture(diffuseMap, uv).rgb.")
+HINT = (
+    "Keep the template's ambient and diffuse terms: kAmbient * albedo + "
+    "kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor, with albedo = texture(diffuseMap, uv).rgb."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     ka, kd = ev.uniform("ambient", "kAmbient"), ev.uniform("diffuse", "kDiffuse")
     ka2, kd2 = ev.uniform("scaled", "kAmbient"), ev.uniform("scaled", "kDiffuse")
     tint = np.array(ev.uniform("scaled", "lightColor"), np.float32) / np.array(
-        ev.uniform("diffuse", "lightColor"), np.float32)
+        ev.uniform("diffuse", "lightColor"), np.float32
+    )
     amb_e, amb_m, lin_e, lin_m, col_e, col_n = 0.0, 0.0, 0.0, 0.0, 0.0, 0
     ref = next(iter(ev.refs.values()))
     for pose in ev.canonical:
@@ -45,8 +48,12 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         strong = cov & (np.linalg.norm(s_dif, axis=-1) > 0.03)
         if strong.any():
             d, av = s_dif[strong], a[strong]
-            proj = (d * av).sum(-1, keepdims=True) / np.maximum((av * av).sum(-1, keepdims=True), 1e-6)
-            col_e += float((np.linalg.norm(d - proj * av, axis=-1) / np.linalg.norm(d, axis=-1)).sum())
+            proj = (d * av).sum(-1, keepdims=True) / np.maximum(
+                (av * av).sum(-1, keepdims=True), 1e-6
+            )
+            col_e += float(
+                (np.linalg.norm(d - proj * av, axis=-1) / np.linalg.norm(d, axis=-1)).sum()
+            )
             col_n += int(strong.sum())
     amb = metrics.ratio(amb_e, amb_m, empty=1e6)
     lin = metrics.ratio(lin_e, lin_m)
@@ -64,6 +71,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         "scaling": "Use the uniforms kAmbient, kDiffuse and lightColor, not constants of your own.",
         "colour": "Multiply the diffuse term by the surface colour and by lightColor.",
     }
-    message = (f"relative errors: ambient {amb:.3f}, scaling {lin:.3f}, colour {col:.3f}"
-               + ("" if value <= 0.05 else f"; {text[worst]}"))
+    message = f"relative errors: ambient {amb:.3f}, scaling {lin:.3f}, colour {col:.3f}" + (
+        "" if value <= params["pass"] else f"; {text[worst]}"
+    )
     return Measure(value, message, {k: round(v, 4) for k, v in parts.items()}, hint[worst])

@@ -9,8 +9,10 @@ EXERCISES = ("normal-mapping", "shadow-mapping")
 HIGHER_IS_BETTER = False
 PARAMS: dict[str, float] = {}
 TITLE = "No NaN or Inf"
-HINT = ("NaN usually comes from pow() of a negative base (write pow(max(x, 0.0), m)), "
-        "normalize() of a zero vector (e.g. normalize(l + v) when l = -v), or 0/0.")
+HINT = (
+    "NaN usually comes from pow() of a negative base (write pow(max(x, 0.0), m)), "
+    "normalize() of a zero vector (e.g. normalize(l + v) when l = -v), or 0/0."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
@@ -22,8 +24,9 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             if share > worst:
                 worst, where = share, f"pose {pose}, {variant} render"
     if bad_renders == 0:
-        return Measure(0.0, f"all {len(ev.student)} renders are finite",
-                       {"renders": len(ev.student)})
+        return Measure(
+            0.0, f"all {len(ev.student)} renders are finite", {"renders": len(ev.student)}
+        )
     return Measure(
         worst,
         f"NaN/Inf in {bad_renders} of {len(ev.student)} renders; worst {worst:.2%} of the "

@@ -1,7 +1,8 @@
 """image_match: whole-image SSIM to the closest reference over the canonical poses.
 
 Luminance SSIM (Wang et al.) with data_range 1 on the clamped linear colour; the best reference
-is taken, so Phong and Blinn-Phong solutions are each compared with their own model.
+(the one with the smallest mean absolute difference) is taken, so Phong and Blinn-Phong
+solutions are each compared with their own model.
 """
 
 from __future__ import annotations
@@ -9,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from grader import metrics
-from grader.checks import Evidence, Measure
+from grader.checks import Evidence, Measure, closest_reference
 
 EXERCISES = ("normal-mapping", "shadow-mapping")
 HIGHER_IS_BETTER = True
@@ -19,20 +20,22 @@ HINT = "Compare your renders with the reference in the HTML report: the heat map
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
-    per_ref: dict[str, list[float]] = {}
-    for name, ref in ev.refs.items():
-        per_ref[name] = [
-            metrics.ssim(np.clip(metrics.luminance(ev.student.at("full", p)), 0, 1),
-                         np.clip(metrics.luminance(ref.at("full", p)), 0, 1))
-            for p in ev.canonical
-        ]
-    best = max(per_ref, key=lambda n: float(np.mean(per_ref[n])))
-    scores = per_ref[best]
+    best = closest_reference(ev)
+    scores = [
+        metrics.ssim(
+            np.clip(metrics.luminance(ev.student.at("full", p)), 0, 1),
+            np.clip(metrics.luminance(ev.refs[best].at("full", p)), 0, 1),
+        )
+        for p in ev.canonical
+    ]
     worst = int(np.argmin(scores))
     value = float(np.mean(scores))
     return Measure(
         value,
         f"mean SSIM {value:.3f} to the {best} reference over {len(scores)} poses "
         f"(lowest {scores[worst]:.3f} at {ev.canonical[worst].name})",
-        {"reference": best, "ssim": {p.name: round(s, 4) for p, s in zip(ev.canonical, scores, strict=True)}},
+        {
+            "reference": best,
+            "ssim": {p.name: round(s, 4) for p, s in zip(ev.canonical, scores, strict=True)},
+        },
     )

@@ -14,8 +14,10 @@ EXERCISES = ("shadow-mapping",)
 HIGHER_IS_BETTER = False
 PARAMS: dict[str, float] = {"darkening": 0.25}
 TITLE = "No shadow acne"
-HINT = ("Compare with a small bias in units of xMaxDepth, as the lab does: lit when "
-        "stored >= viewPosLight.z / xMaxDepth - 0.01; compare depths in the same units.")
+HINT = (
+    "Compare with a small bias in units of xMaxDepth, as the lab does: lit when "
+    "stored >= viewPosLight.z / xMaxDepth - 0.01; compare depths in the same units."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
@@ -25,5 +27,8 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         shares[pose.name] = metrics.masked_mean(m.darkening > params["darkening"], m.ref_lit)
     worst = max(shares, key=lambda n: shares[n])
     value = shares[worst]
-    return Measure(value, f"{value:.1%} of the lit surface points are darkened at worst ({worst})",
-                   {"per_pose": {k: round(v, 4) for k, v in shares.items()}})
+    return Measure(
+        value,
+        f"{value:.1%} of the lit surface points are darkened at worst ({worst})",
+        {"per_pose": {k: round(v, 4) for k, v in shares.items()}},
+    )

@@ -16,9 +16,11 @@ EXERCISES = ("normal-mapping",)
 HIGHER_IS_BETTER = False
 PARAMS: dict[str, float] = {}
 TITLE = "Normal map decoded and in the right frame"
-HINT = ("Decode the normal with n = texture(normalMap, uv).rgb * 2.0 - 1.0 and bring it to world "
-        "space with mat3(T, B, N) (or light in tangent space with lightDirTS); use it for diffuse "
-        "and specular.")
+HINT = (
+    "Decode the normal with n = texture(normalMap, uv).rgb * 2.0 - 1.0 and bring it to world "
+    "space with mat3(T, B, N) (or light in tangent space with lightDirTS); use it for diffuse "
+    "and specular."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
@@ -33,11 +35,15 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         err_s, err_t = err_s + es, err_t + et
         per_pose[pose.name] = round(metrics.ratio(es, et), 3)
     value = metrics.ratio(err_s, err_t)
-    if value <= 0.2:
+    if value <= params["pass"]:
         msg = f"diffuse shading matches the reference (error {value:.3f} of the template's)"
     elif 0.8 <= value <= 1.25:
-        msg = (f"diffuse shading is as far from the reference as the template's ({value:.2f}): "
-               "the normal map does not seem to be used")
+        msg = (
+            f"diffuse shading is as far from the reference as the template's ({value:.2f}): "
+            "the normal map does not seem to be used"
+        )
     else:
         msg = f"diffuse shading differs from the reference: error {value:.2f} of the template's"
-    return Measure(value, msg, {"per_pose": per_pose, "mean_abs_error": round(err_s / len(ev.canonical), 5)})
+    return Measure(
+        value, msg, {"per_pose": per_pose, "mean_abs_error": round(err_s / len(ev.canonical), 5)}
+    )

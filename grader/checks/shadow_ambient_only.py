@@ -13,8 +13,10 @@ EXERCISES = ("shadow-mapping",)
 HIGHER_IS_BETTER = False
 PARAMS: dict[str, float] = {}
 TITLE = "Shadow is ambient light only"
-HINT = ("In shadow, output the ambient term alone: fragColor = vec4(kAmbient * albedo, 1.0); "
-        "not black, not a fraction of the diffuse light.")
+HINT = (
+    "In shadow, output the ambient term alone: fragColor = vec4(kAmbient * albedo, 1.0); "
+    "not black, not a fraction of the diffuse light."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
@@ -28,9 +30,16 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         err += metrics.masked_mean(diff, both)
         scale += metrics.masked_mean(m.direct, m.cone, empty=1.0)
     if pixels == 0:
-        return Measure(1e6, "no shadowed points to check: the shader casts no shadow where the "
-                       "reference does", {"pixels": 0},
-                       hint="First make the shadows appear (see shadows_present).")
+        return Measure(
+            1e6,
+            "no shadowed points to check: the shader casts no shadow where the reference does",
+            {"pixels": 0},
+            hint="First make the shadows appear (see shadows_present).",
+        )
     value = metrics.ratio(err, scale)
-    return Measure(value, f"shadowed points differ from the ambient term by {value:.1%} of the "
-                   f"direct light ({pixels} pixels)", {"pixels": pixels})
+    return Measure(
+        value,
+        f"shadowed points differ from the ambient term by {value:.1%} of the "
+        f"direct light ({pixels} pixels)",
+        {"pixels": pixels},
+    )

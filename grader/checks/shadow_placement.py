@@ -14,8 +14,10 @@ EXERCISES = ("shadow-mapping",)
 HIGHER_IS_BETTER = True
 PARAMS: dict[str, float] = {}
 TITLE = "Shadows in the right place"
-HINT = ("Look the shadow map up at the light-space position: divide by w first, then map [-1, 1] "
-        "to [0, 1]: st = lightClipPos.xy / lightClipPos.w * 0.5 + 0.5 (OpenGL: no flip of y).")
+HINT = (
+    "Look the shadow map up at the light-space position: divide by w first, then map [-1, 1] "
+    "to [0, 1]: st = lightClipPos.xy / lightClipPos.w * 0.5 + 0.5 (OpenGL: no flip of y)."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:

@@ -15,8 +15,10 @@ EXERCISES = ("shadow-mapping",)
 HIGHER_IS_BETTER = True
 PARAMS: dict[str, float] = {}
 TITLE = "Shadows are there"
-HINT = ("Read the stored depth with texture(shadowMap, st).x at st = lightClipPos.xy / "
-        "lightClipPos.w * 0.5 + 0.5 and compare it with viewPosLight.z / xMaxDepth - 0.01.")
+HINT = (
+    "Read the stored depth with texture(shadowMap, st).x at st = lightClipPos.xy / "
+    "lightClipPos.w * 0.5 + 0.5 and compare it with viewPosLight.z / xMaxDepth - 0.01."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
@@ -25,6 +27,9 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         m = _sm.masks(ev, pose)
         values.append(metrics.masked_mean(np.clip(m.darkening, -1.0, 2.0), m.ref_shadow))
     value = float(np.mean(values))
-    msg = (f"occluded points lose {value:.0%} of the direct light on average "
-           f"(the reference: 100%)")
-    return Measure(value, msg, {"per_pose": {p.name: round(v, 3) for p, v in zip(ev.canonical, values, strict=True)}})
+    msg = f"occluded points lose {value:.0%} of the direct light on average (the reference: 100%)"
+    return Measure(
+        value,
+        msg,
+        {"per_pose": {p.name: round(v, 3) for p, v in zip(ev.canonical, values, strict=True)}},
+    )

@@ -16,9 +16,11 @@ EXERCISES = ("normal-mapping",)
 HIGHER_IS_BETTER = False
 PARAMS: dict[str, float] = {}
 TITLE = "Specular term"
-HINT = ("Add kSpecular * pow(max(dot(n, h), 0.0), shininess) * lightColor with h = normalize(l + v) "
-        "(Blinn-Phong), or kSpecular * pow(max(dot(reflect(-l, n), v), 0.0), shininess) * lightColor "
-        "(Phong); use the uniforms, not constants.")
+HINT = (
+    "Add kSpecular * pow(max(dot(n, h), 0.0), shininess) * lightColor with h = normalize(l + v) "
+    "(Blinn-Phong), or kSpecular * pow(max(dot(reflect(-l, n), v), 0.0), shininess) * lightColor "
+    "(Phong); use the uniforms, not constants."
+)
 VARIANTS = ("specular", "specular2")
 
 
@@ -38,13 +40,22 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     best = min(results, key=lambda n: max(results[n].values()))
     value = max(results[best].values())
     d, s = results[best]["specular"], results[best]["specular2"]
-    if value <= 0.15:
+    if value <= params["pass"]:
         msg = f"specular term matches the {best} reference (relative error {value:.3f})"
     elif d >= 0.9 and all(max(v.values()) >= 0.9 for v in results.values()):
         msg = f"no specular highlight found (relative error {value:.2f}; 1 is no highlight)"
-    elif d <= 0.15 < s:
-        msg = (f"the highlight matches at the default kSpecular/shininess but not at others "
-               f"(relative error {s:.2f}): kSpecular or shininess is not used")
+    elif d <= params["pass"] < s:
+        msg = (
+            f"the highlight matches at the default kSpecular/shininess but not at others "
+            f"(relative error {s:.2f}): kSpecular or shininess is not used"
+        )
     else:
         msg = f"specular term differs from both reference models (best: {best}, relative error {value:.2f})"
-    return Measure(value, msg, {"reference": best, **{f"{n}_{k}": round(v, 4) for n, r in results.items() for k, v in r.items()}})
+    return Measure(
+        value,
+        msg,
+        {
+            "reference": best,
+            **{f"{n}_{k}": round(v, 4) for n, r in results.items() for k, v in r.items()},
+        },
+    )

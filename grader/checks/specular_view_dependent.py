@@ -20,8 +20,10 @@ EXERCISES = ("normal-mapping",)
 HIGHER_IS_BETTER = False
 PARAMS: dict[str, float] = {}
 TITLE = "Highlight moves with the camera"
-HINT = ("The view vector must point from the surface to the camera: v = normalize(eyePos - worldPos) "
-        "in world space, or normalize(viewDirTS) in tangent space, never a constant.")
+HINT = (
+    "The view vector must point from the surface to the camera: v = normalize(eyePos - worldPos) "
+    "in world space, or normalize(viewDirTS) in tangent space, never a constant."
+)
 
 
 def _centroid(ev: Evidence, renders: RenderSet, pose: Pose) -> np.ndarray | None:
@@ -37,8 +39,11 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     student = {p.name: _centroid(ev, ev.student, p) for p in ev.canonical}
     missing = [n for n, c in student.items() if c is None]
     if missing:
-        return Measure(1e6, f"no highlight at {len(missing)} of {len(student)} poses (e.g. {missing[0]})",
-                       {"missing": missing})
+        return Measure(
+            1e6,
+            f"no highlight at {len(missing)} of {len(student)} poses (e.g. {missing[0]})",
+            {"missing": missing},
+        )
     results = {}
     for name, ref in ev.refs.items():
         err = motion = 0.0
@@ -55,9 +60,11 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         results[name] = (metrics.ratio(err, motion), motion)
     best = min(results, key=lambda n: results[n][0])
     value, motion = results[best]
-    if value <= 0.3:
+    if value <= params["pass"]:
         msg = f"the highlight moves with the camera like the {best} reference's (error {value:.2f})"
     else:
-        msg = (f"the highlight does not move with the camera as it should: its motion differs from "
-               f"the reference's by {value:.0%} (0% is the same motion, 100% a highlight that stays put)")
+        msg = (
+            f"the highlight does not move with the camera as it should: its motion differs from "
+            f"the reference's by {value:.0%} (0% is the same motion, 100% a highlight that stays put)"
+        )
     return Measure(value, msg, {"reference": best, "reference_motion": round(motion, 3)})

@@ -9,8 +9,10 @@ EXERCISES = ("shadow-mapping",)
 HIGHER_IS_BETTER = False
 PARAMS: dict[str, float] = {}
 TITLE = "Spotlight cone kept"
-HINT = ("Keep the template's spotlight factor: spot = smoothstep(spotCosOuter, spotCosInner, "
-        "dot(normalize(worldPos - lightPos), lightDir)) multiplies the diffuse term.")
+HINT = (
+    "Keep the template's spotlight factor: spot = smoothstep(spotCosOuter, spotCosInner, "
+    "dot(normalize(worldPos - lightPos), lightDir)) multiplies the diffuse term."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
@@ -25,8 +27,8 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     lit, out = metrics.ratio(err_lit, scale), metrics.ratio(err_out, scale)
     value = max(lit, out)
     msg = f"relative error on lit points {lit:.3f}, outside the cone {out:.3f}"
-    if out > 0.05 and out >= lit:
+    if out > params["pass"] and out >= lit:
         msg += ": points outside the cone get light"
-    elif value > 0.05:
+    elif value > params["pass"]:
         msg += ": lit points differ from the reference"
     return Measure(value, msg, {"lit": round(lit, 4), "outside": round(out, 4)})

@@ -28,19 +28,23 @@ def to_gradescope(report: Mapping[str, Any]) -> dict[str, Any]:
         lines = [str(check.get("message") or "")]
         if check.get("hint") and not check.get("passed"):
             lines.append(f"Hint: {check['hint']}")
-        tests.append({
-            "name": str(check.get("id", f"check {i}")),
-            "number": str(i),
-            "score": _f(check.get("score")),
-            "max_score": _f(check.get("max_score")),
-            "status": "passed" if check.get("passed") else "failed",
-            "output": "\n".join(x for x in lines if x),
-            "visibility": "visible",
-        })
+        tests.append(
+            {
+                "name": str(check.get("id", f"check {i}")),
+                "number": str(i),
+                "score": _f(check.get("score")),
+                "max_score": _f(check.get("max_score")),
+                "status": "passed" if check.get("passed") else "failed",
+                "output": "\n".join(x for x in lines if x),
+                "visibility": "visible",
+            }
+        )
     status = str(report.get("status", ""))
-    head = (f"{report.get('exercise', '')}: {_f(report.get('score')):g} / "
-            f"{_f(report.get('max_score')):g} ({status}"
-            f"{', passed' if report.get('passed') else ''})")
+    head = (
+        f"{report.get('exercise', '')}: {_f(report.get('score')):g} / "
+        f"{_f(report.get('max_score')):g} ({status}"
+        f"{', passed' if report.get('passed') else ''})"
+    )
     msg = report_message(report) if status != "graded" else ""
     return {
         "score": _f(report.get("score")),
@@ -50,6 +54,9 @@ def to_gradescope(report: Mapping[str, Any]) -> dict[str, Any]:
         "visibility": "visible",
         "stdout_visibility": "hidden",
         "tests": tests,
-        "extra_data": {"status": status, "submission": report.get("submission"),
-                       "student": report.get("student")},
+        "extra_data": {
+            "status": status,
+            "submission": report.get("submission"),
+            "student": report.get("student"),
+        },
     }

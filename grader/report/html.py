@@ -62,16 +62,26 @@ def render_html(report: Mapping[str, Any], pictures: Sequence[Mapping[str, Any]]
         parts.append(f"<div class='card diag'>Warning: {_e(w)}</div>")
     status = report.get("status")
     if status == "compile_error":
-        errs = "\n".join(f"line {m.get('line') or '?'}: {m.get('message')}"
-                         + (f"\n    {m.get('source')}" if m.get("source") else "")
-                         for m in report.get("compile_errors") or [])
-        parts.append(f"<div class=card><h2>The shader does not compile</h2><pre>{_e(errs)}</pre></div>")
+        errs = "\n".join(
+            f"line {m.get('line') or '?'}: {m.get('message')}"
+            + (f"\n    {m.get('source')}" if m.get("source") else "")
+            for m in report.get("compile_errors") or []
+        )
+        parts.append(
+            f"<div class=card><h2>The shader does not compile</h2><pre>{_e(errs)}</pre></div>"
+        )
     elif status != "graded":
-        parts.append(f"<div class=card><h2>{_e(str(status).replace('_', ' '))}</h2>"
-                     f"<p>{_e(report.get('message', ''))}</p></div>")
+        parts.append(
+            f"<div class=card><h2>{_e(str(status).replace('_', ' '))}</h2>"
+            f"<p>{_e(report.get('message', ''))}</p></div>"
+        )
     for d in report.get("diagnoses") or []:
-        parts.append(f"<div class='card diag'><b>{_e(d.get('title'))}</b><div class=hint>Fix: {_e(d.get('hint'))}</div></div>")
-    parts.append("<h2>Checks</h2><table><tr><th></th><th>check</th><th>points</th><th>result</th></tr>")
+        parts.append(
+            f"<div class='card diag'><b>{_e(d.get('title'))}</b><div class=hint>Fix: {_e(d.get('hint'))}</div></div>"
+        )
+    parts.append(
+        "<h2>Checks</h2><table><tr><th></th><th>check</th><th>points</th><th>result</th></tr>"
+    )
     for c in report.get("checks") or []:
         ok = bool(c.get("passed"))
         hint = f"<div class=hint>Hint: {_e(c['hint'])}</div>" if c.get("hint") and not ok else ""
@@ -79,24 +89,30 @@ def render_html(report: Mapping[str, Any], pictures: Sequence[Mapping[str, Any]]
             f"<tr><td class={'ok' if ok else 'no'}>{'✓' if ok else '✗'}</td>"
             f"<td><b>{_e(c.get('id'))}</b><div class=hint>{_e(c.get('title', ''))}</div></td>"
             f"<td>{float(c.get('score', 0)):g} / {float(c.get('max_score', 0)):g}</td>"
-            f"<td>{_e(c.get('message', ''))}{hint}</td></tr>")
+            f"<td>{_e(c.get('message', ''))}{hint}</td></tr>"
+        )
     parts.append("</table>")
     if pictures:
-        parts.append("<h2>Renders</h2><p class=hint>Reference, your shader, and where they differ "
-                     "(black: same; red to white: up to a quarter of full brightness and more).</p><div class=poses>")
+        parts.append(
+            "<h2>Renders</h2><p class=hint>Reference, your shader, and where they differ "
+            "(black: same; red to white: up to a quarter of full brightness and more).</p><div class=poses>"
+        )
         for p in pictures:
             parts.append(
                 f"<div class='card pose'><h3>{_e(p['pose'])}</h3><div class=trio>"
                 f"<figure>{_img(p['reference'], 'reference')}<figcaption>reference</figcaption></figure>"
                 f"<figure>{_img(p['student'], 'yours')}<figcaption>yours</figcaption></figure>"
                 f"<figure>{_img(p['difference'], 'difference')}<figcaption>difference (max "
-                f"{float(p.get('max_difference', 0)):.2f})</figcaption></figure></div></div>")
+                f"{float(p.get('max_difference', 0)):.2f})</figcaption></figure></div></div>"
+            )
         parts.append("</div>")
     parts.append("</main></body></html>\n")
     return "".join(parts)
 
 
-def write(path: Path, report: Mapping[str, Any], pictures: Sequence[Mapping[str, Any]] = ()) -> None:
+def write(
+    path: Path, report: Mapping[str, Any], pictures: Sequence[Mapping[str, Any]] = ()
+) -> None:
     """Write atomically, so a killed run never leaves half a report."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -48,9 +48,12 @@ def to_junit(reports: Iterable[Mapping[str, Any]], *, name: str = "shader-grader
             if not isinstance(check, Mapping):
                 continue
             s_tests += 1
-            case = ET.SubElement(suite, "testcase", name=_x(check.get("id", "?")),
-                                 classname=_x(f"{report.get('exercise', '')}."
-                                              f"{_suite_name(report)}"))
+            case = ET.SubElement(
+                suite,
+                "testcase",
+                name=_x(check.get("id", "?")),
+                classname=_x(f"{report.get('exercise', '')}.{_suite_name(report)}"),
+            )
             if check.get("passed"):
                 continue
             numbers = f"score {_n(check.get('score'))}/{_n(check.get('max_score'))}"
@@ -60,8 +63,9 @@ def to_junit(reports: Iterable[Mapping[str, Any]], *, name: str = "shader-grader
             if check.get("hint"):
                 text += f" (hint: {check['hint']})"
             tag = "error" if status == "internal_error" else "failure"
-            el = ET.SubElement(case, tag, message=_x(f"{numbers}: {text}"),
-                               type=_x(status or "failed"))
+            el = ET.SubElement(
+                case, tag, message=_x(f"{numbers}: {text}"), type=_x(status or "failed")
+            )
             el.text = _x(f"{check.get('id')}: {numbers}\n{text}")
             if tag == "error":
                 s_err += 1
@@ -69,12 +73,22 @@ def to_junit(reports: Iterable[Mapping[str, Any]], *, name: str = "shader-grader
                 s_fail += 1
         if s_tests == 0:  # a report without checks still shows up
             s_tests = 1
-            case = ET.SubElement(suite, "testcase", name="grading", classname=_x(
-                f"{report.get('exercise', '')}.{_suite_name(report)}"))
+            case = ET.SubElement(
+                suite,
+                "testcase",
+                name="grading",
+                classname=_x(f"{report.get('exercise', '')}.{_suite_name(report)}"),
+            )
             if status != "graded" or not report.get("passed"):
-                el = ET.SubElement(case, "failure", message=_x(
-                    f"score {_n(report.get('score'))}/{_n(report.get('max_score'))}: "
-                    f"{status}: {msg}"), type=_x(status or "failed"))
+                el = ET.SubElement(
+                    case,
+                    "failure",
+                    message=_x(
+                        f"score {_n(report.get('score'))}/{_n(report.get('max_score'))}: "
+                        f"{status}: {msg}"
+                    ),
+                    type=_x(status or "failed"),
+                )
                 el.text = _x(msg)
                 s_fail += 1
         suite.set("tests", str(s_tests))
@@ -92,5 +106,4 @@ def to_junit(reports: Iterable[Mapping[str, Any]], *, name: str = "shader-grader
     root.set("failures", str(failures))
     root.set("errors", str(errors))
     ET.indent(root)
-    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") \
-        + "\n"
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"

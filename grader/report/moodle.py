@@ -34,26 +34,85 @@ from typing import Any
 #: Moodle's column headers in the languages seen (recordid, fullname, grade, maxgrade,
 #: lastmodifiedgrade, the comments plugin's name). Others are recognised by structure.
 KNOWN_HEADERS: dict[str, frozenset[str]] = {
-    "identifier": frozenset({"Identifier", "Identificador", "Identificativo", "ID",
-                             "Número de identificação", "Identifikator"}),
-    "fullname": frozenset({"Full name", "Vollständiger Name", "Nom complet", "Nombre completo",
-                           "Nome completo", "Ime i prezime", "Volledige naam"}),
-    "grade": frozenset({"Grade", "Bewertung", "Note", "Calificación", "Valutazione", "Nota",
-                        "Ocjena", "Cijfer", "Betyg", "Оценка", "評点"}),
-    "maxgrade": frozenset({"Maximum Grade", "Maximum grade", "Note maximale",
-                           "Calificación máxima", "Maximalt betyg", "最高成绩", "Nota máxima",
-                           "Maksimalna ocjena", "Höchstbewertung", "Bestwertung"}),
-    "lastmodified": frozenset({"Last modified (grade)", "Zuletzt geändert (Bewertung)",
-                               "Laatst gewijzigd (beoordeling)",
-                               "Última modificación (calificación)",
-                               "Dernière modification (note)", "Последнее изменение (оценка)",
-                               "最終更新日時 (評定)"}),
-    "feedback": frozenset({"Feedback comments", "Feedback als Kommentar",
-                           "Commentaires de feedback", "Comentarios de retroalimentación",
-                           "Komentari povratne informacije"}),
+    "identifier": frozenset(
+        {
+            "Identifier",
+            "Identificador",
+            "Identificativo",
+            "ID",
+            "Número de identificação",
+            "Identifikator",
+        }
+    ),
+    "fullname": frozenset(
+        {
+            "Full name",
+            "Vollständiger Name",
+            "Nom complet",
+            "Nombre completo",
+            "Nome completo",
+            "Ime i prezime",
+            "Volledige naam",
+        }
+    ),
+    "grade": frozenset(
+        {
+            "Grade",
+            "Bewertung",
+            "Note",
+            "Calificación",
+            "Valutazione",
+            "Nota",
+            "Ocjena",
+            "Cijfer",
+            "Betyg",
+            "Оценка",
+            "評点",
+        }
+    ),
+    "maxgrade": frozenset(
+        {
+            "Maximum Grade",
+            "Maximum grade",
+            "Note maximale",
+            "Calificación máxima",
+            "Maximalt betyg",
+            "最高成绩",
+            "Nota máxima",
+            "Maksimalna ocjena",
+            "Höchstbewertung",
+            "Bestwertung",
+        }
+    ),
+    "lastmodified": frozenset(
+        {
+            "Last modified (grade)",
+            "Zuletzt geändert (Bewertung)",
+            "Laatst gewijzigd (beoordeling)",
+            "Última modificación (calificación)",
+            "Dernière modification (note)",
+            "Последнее изменение (оценка)",
+            "最終更新日時 (評定)",
+        }
+    ),
+    "feedback": frozenset(
+        {
+            "Feedback comments",
+            "Feedback als Kommentar",
+            "Commentaires de feedback",
+            "Comentarios de retroalimentación",
+            "Komentari povratne informacije",
+        }
+    ),
 }
-ENGLISH_HEADERS = ("Identifier", "Full name", "Grade", "Maximum Grade", "Last modified (grade)",
-                   "Feedback comments")
+ENGLISH_HEADERS = (
+    "Identifier",
+    "Full name",
+    "Grade",
+    "Maximum Grade",
+    "Last modified (grade)",
+    "Feedback comments",
+)
 FEEDBACK_FILE = "feedback.html"
 
 _ID_VALUE = re.compile(r"^\s*(\D*?)\s*(\d+)\s*$")
@@ -69,9 +128,12 @@ def _status_word(report: Mapping[str, Any]) -> str:
     status = report.get("status")
     if status == "graded":
         return "passed" if report.get("passed") else "not passed"
-    return {"compile_error": "does not compile", "timeout": "timed out",
-            "invalid_input": "no usable shader", "internal_error": "grader error"}.get(
-                str(status), str(status))
+    return {
+        "compile_error": "does not compile",
+        "timeout": "timed out",
+        "invalid_input": "no usable shader",
+        "internal_error": "grader error",
+    }.get(str(status), str(status))
 
 
 def _num(x: Any) -> str:
@@ -96,8 +158,10 @@ def report_message(report: Mapping[str, Any]) -> str:
 def feedback_comment(report: Mapping[str, Any]) -> str:
     """The ``Feedback comments`` text (HTML, one line) for one report."""
     score, max_score = report.get("score", 0), report.get("max_score", 0)
-    head = (f"<p><strong>Shader grader: {_num(score)} / {_num(max_score)} "
-            f"({html.escape(_status_word(report))})</strong></p>")
+    head = (
+        f"<p><strong>Shader grader: {_num(score)} / {_num(max_score)} "
+        f"({html.escape(_status_word(report))})</strong></p>"
+    )
     parts = [head]
     if report.get("status") != "graded":
         msg = report_message(report)
@@ -108,8 +172,10 @@ def feedback_comment(report: Mapping[str, Any]) -> str:
         if not isinstance(check, Mapping):
             continue
         mark = "✔" if check.get("passed") else "✘"
-        text = (f"{mark} {html.escape(str(check.get('id', '?')))}: "
-                f"{_num(check.get('score'))}/{_num(check.get('max_score'))}")
+        text = (
+            f"{mark} {html.escape(str(check.get('id', '?')))}: "
+            f"{_num(check.get('score'))}/{_num(check.get('max_score'))}"
+        )
         if not check.get("passed"):
             if check.get("message"):
                 text += f" — {html.escape(str(check['message']))}"
@@ -132,11 +198,16 @@ def feedback_html(report: Mapping[str, Any]) -> str:
             continue
         ok = bool(check.get("passed"))
         rows.append(
-            "<tr class='{}'><td>{}</td><td>{}</td><td>{} / {}</td><td>{}</td><td>{}</td></tr>"
-            .format("ok" if ok else "bad", "✔" if ok else "✘",
-                    html.escape(str(check.get("id", ""))), _num(check.get("score")),
-                    _num(check.get("max_score")), html.escape(str(check.get("message") or "")),
-                    html.escape(str(check.get("hint") or ""))))
+            "<tr class='{}'><td>{}</td><td>{}</td><td>{} / {}</td><td>{}</td><td>{}</td></tr>".format(
+                "ok" if ok else "bad",
+                "✔" if ok else "✘",
+                html.escape(str(check.get("id", ""))),
+                _num(check.get("score")),
+                _num(check.get("max_score")),
+                html.escape(str(check.get("message") or "")),
+                html.escape(str(check.get("hint") or "")),
+            )
+        )
     msg = report_message(report) if report.get("status") != "graded" else ""
     return (
         "<!DOCTYPE html>\n<html lang='hr'><head><meta charset='utf-8'>"
@@ -150,8 +221,13 @@ def feedback_html(report: Mapping[str, Any]) -> str:
         f"{html.escape(_status_word(report))}</p>"
         + (f"<p>{html.escape(msg)}</p>" if msg else "")
         + (f"<p>File: <code>{html.escape(str(report.get('submission', '')))}</code></p>")
-        + ("<table><tr><th></th><th>check</th><th>score</th><th>message</th><th>hint</th></tr>"
-           + "".join(rows) + "</table>" if rows else "")
+        + (
+            "<table><tr><th></th><th>check</th><th>score</th><th>message</th><th>hint</th></tr>"
+            + "".join(rows)
+            + "</table>"
+            if rows
+            else ""
+        )
         + "</body></html>\n"
     )
 
@@ -198,13 +274,21 @@ def grades_csv(reports: Iterable[Mapping[str, Any]], *, when: _dt.datetime | Non
         student = r.get("student") or {}
         max_score = float(r.get("max_score") or 100)
         grade = format_grade(scaled_grade(r, max_score), 2) if _gradable(r) else ""
-        w.writerow([participant_identifier(student.get("participant")),
-                    student.get("name") or "", grade, f"{max_score:.2f}", stamp,
-                    feedback_comment(r) if _gradable(r) else ""])
+        w.writerow(
+            [
+                participant_identifier(student.get("participant")),
+                student.get("name") or "",
+                grade,
+                f"{max_score:.2f}",
+                stamp,
+                feedback_comment(r) if _gradable(r) else "",
+            ]
+        )
     return buf.getvalue()
 
 
 # -- filling an exported worksheet ---------------------------------------------------------
+
 
 @dataclass
 class _Field:
@@ -324,8 +408,13 @@ def _find_columns(
         for i in range(len(clean)):
             vals = values(i)
             ms = [_ID_VALUE.match(v) for v in vals]
-            if vals and all(ms) and len({m.group(1) for m in ms if m}) == 1 and ms[0] \
-                    and ms[0].group(1):
+            if (
+                vals
+                and all(ms)
+                and len({m.group(1) for m in ms if m}) == 1
+                and ms[0]
+                and ms[0].group(1)
+            ):
                 cols["identifier"] = i
                 warnings.append(f"Identifier column recognised by its values: {clean[i]!r}")
                 break
@@ -343,20 +432,27 @@ def _find_columns(
             warnings.append(f"Maximum Grade column recognised by its values: {clean[i]!r}")
     if "grade" not in cols and "maxgrade" in cols and cols["maxgrade"] > 0:
         cols["grade"] = cols["maxgrade"] - 1  # Moodle writes Grade right before Maximum Grade
-        warnings.append(f"Grade column taken as the one before Maximum Grade: "
-                        f"{clean[cols['grade']]!r}")
+        warnings.append(
+            f"Grade column taken as the one before Maximum Grade: {clean[cols['grade']]!r}"
+        )
     if "feedback" not in cols and "lastmodified" in cols and cols["lastmodified"] + 1 < len(clean):
         cols["feedback"] = cols["lastmodified"] + 1  # feedback fields follow it
-        warnings.append(f"Feedback column taken as the one after Last modified (grade): "
-                        f"{clean[cols['feedback']]!r}")
+        warnings.append(
+            f"Feedback column taken as the one after Last modified (grade): "
+            f"{clean[cols['feedback']]!r}"
+        )
     missing = [r for r in ("identifier", "grade") if r not in cols]
     if missing:
         raise WorksheetError(
-            "not a Moodle grading worksheet: no " + " and no ".join(missing)
-            + f" column found among {clean!r}")
+            "not a Moodle grading worksheet: no "
+            + " and no ".join(missing)
+            + f" column found among {clean!r}"
+        )
     if "feedback" not in cols:
-        warnings.append("the worksheet has no Feedback comments column (comments feedback "
-                        "disabled in the assignment?): only grades are filled")
+        warnings.append(
+            "the worksheet has no Feedback comments column (comments feedback "
+            "disabled in the assignment?): only grades are filled"
+        )
     return cols, warnings
 
 
@@ -425,8 +521,10 @@ def fill_worksheet(
             grade_text = format_grade(scaled_grade(report, mscore, 2), 2)
             result.warnings.append(f"{rec[idx].value}: no Maximum Grade; grade out of {mscore:g}")
         else:
-            result.skipped.append(f"{rec[idx].value}: Maximum Grade {rec[mi].value!r} is not a "
-                                  "number (a scale?): grade left unchanged")
+            result.skipped.append(
+                f"{rec[idx].value}: Maximum Grade {rec[mi].value!r} is not a "
+                "number (a scale?): grade left unchanged"
+            )
         if grade_text is not None:
             f = rec[gi]
             edits.append((f.start, f.end, _quote(grade_text, delim, f.quoted)))
@@ -446,6 +544,7 @@ def fill_worksheet(
 
 
 # -- feedback files zip ----------------------------------------------------------------------
+
 
 def feedback_folder(name: str, participant: str, folder: str | None = None) -> str:
     """The folder Moodle's feedback-zip import maps to ``participant``: the download's own."""
@@ -492,8 +591,9 @@ def feedback_entries(
     return out
 
 
-def write_grades_csv(reports: Iterable[Mapping[str, Any]], path: Any, *,
-                     worksheet: bytes | None = None) -> FillResult | None:
+def write_grades_csv(
+    reports: Iterable[Mapping[str, Any]], path: Any, *, worksheet: bytes | None = None
+) -> FillResult | None:
     """Write ``grades.csv``: the filled ``worksheet`` when given (its result returned), else a
     fresh worksheet in Moodle's format. (Not atomic; the batch writes through its own.)"""
     from pathlib import Path
@@ -507,8 +607,9 @@ def write_grades_csv(reports: Iterable[Mapping[str, Any]], path: Any, *,
     return None
 
 
-def write_feedback_zip(reports: Iterable[Mapping[str, Any]], path: Any,
-                       html_of: Mapping[str, bytes] | None = None) -> None:
+def write_feedback_zip(
+    reports: Iterable[Mapping[str, Any]], path: Any, html_of: Mapping[str, bytes] | None = None
+) -> None:
     """Write Moodle's "multiple feedback files in a zip" for the reports to ``path``."""
     from pathlib import Path
 

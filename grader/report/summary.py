@@ -116,8 +116,9 @@ def _names(reports: Sequence[Report]) -> dict[str, str]:
     return out
 
 
-def summary_markdown(reports: Iterable[Report], *,
-                     clusters: Sequence[Mapping[str, Any]] = ()) -> str:
+def summary_markdown(
+    reports: Iterable[Report], *, clusters: Sequence[Mapping[str, Any]] = ()
+) -> str:
     """Markdown for a CI job summary (``$GITHUB_STEP_SUMMARY``)."""
     rs = list(reports)
     st = _stats(rs)
@@ -129,12 +130,14 @@ def summary_markdown(reports: Iterable[Report], *,
         f"**{st['n']}** submissions · **{st['passed']}** passed ({100 * st['passed'] / n:.0f} %)"
         f" · mean {st['mean']:.1f} % · median {st['median']:.1f} %",
         "",
-        "| status | count |", "|---|---:|",
+        "| status | count |",
+        "|---|---:|",
         *(f"| {k} | {v} |" for k, v in sorted(st["statuses"].items())),
         "",
         "## Scores",
         "",
-        "| score % | count | |", "|---|---:|---|",
+        "| score % | count | |",
+        "|---|---:|---|",
     ]
     hist = histogram(rs)
     top = max(hist, default=0) or 1
@@ -157,8 +160,7 @@ def summary_markdown(reports: Iterable[Report], *,
         lines += ["", "## Look-alike submissions (for a human look)", ""]
         for cl in clusters:
             who = ", ".join(names.get(str(m), str(m)) for m in cl.get("members", []))
-            lines.append(f"- {cl.get('kind')} (similarity {_f(cl.get('similarity')):.2f}): "
-                         f"{who}")
+            lines.append(f"- {cl.get('kind')} (similarity {_f(cl.get('similarity')):.2f}): {who}")
     return "\n".join(lines) + "\n"
 
 
@@ -166,20 +168,29 @@ def _svg_histogram(hist: Sequence[int]) -> str:
     w, h, pad = 520, 200, 28
     bw = (w - 2 * pad) / len(hist)
     top = max(hist, default=0) or 1
-    parts = [f"<svg xmlns='http://www.w3.org/2000/svg' width='{w}' height='{h + 40}' "
-             f"role='img' aria-label='score histogram'>"]
+    parts = [
+        f"<svg xmlns='http://www.w3.org/2000/svg' width='{w}' height='{h + 40}' "
+        f"role='img' aria-label='score histogram'>"
+    ]
     for i, c in enumerate(hist):
         bh = (h - pad) * c / top
         x, y = pad + i * bw, h - bh
-        parts.append(f"<rect x='{x + 2:.1f}' y='{y:.1f}' width='{bw - 4:.1f}' height='{bh:.1f}'"
-                     f" fill='#4a7ebb'><title>{i * 10}–{(i + 1) * 10} %: {c}</title></rect>")
-        parts.append(f"<text x='{x + bw / 2:.1f}' y='{y - 4:.1f}' font-size='11' "
-                     f"text-anchor='middle'>{c}</text>")
-        parts.append(f"<text x='{x + bw / 2:.1f}' y='{h + 16}' font-size='10' "
-                     f"text-anchor='middle'>{i * 10}–{(i + 1) * 10}</text>")
+        parts.append(
+            f"<rect x='{x + 2:.1f}' y='{y:.1f}' width='{bw - 4:.1f}' height='{bh:.1f}'"
+            f" fill='#4a7ebb'><title>{i * 10}–{(i + 1) * 10} %: {c}</title></rect>"
+        )
+        parts.append(
+            f"<text x='{x + bw / 2:.1f}' y='{y - 4:.1f}' font-size='11' "
+            f"text-anchor='middle'>{c}</text>"
+        )
+        parts.append(
+            f"<text x='{x + bw / 2:.1f}' y='{h + 16}' font-size='10' "
+            f"text-anchor='middle'>{i * 10}–{(i + 1) * 10}</text>"
+        )
     parts.append(f"<line x1='{pad}' y1='{h}' x2='{w - pad}' y2='{h}' stroke='#333'/>")
-    parts.append(f"<text x='{w / 2}' y='{h + 34}' font-size='11' text-anchor='middle'>"
-                 "score %</text></svg>")
+    parts.append(
+        f"<text x='{w / 2}' y='{h + 34}' font-size='11' text-anchor='middle'>score %</text></svg>"
+    )
     return "".join(parts)
 
 
@@ -202,40 +213,50 @@ def summary_html(reports: Iterable[Report], *, clusters: Sequence[Mapping[str, A
         f"({100 * st['passed'] / n:.0f} %) · mean {st['mean']:.1f} % · median "
         f"{st['median']:.1f} %</p>",
         "<table><tr><th>status</th><th>count</th></tr>",
-        *(f"<tr><td>{esc(k)}</td><td class='n'>{v}</td></tr>"
-          for k, v in sorted(st["statuses"].items())),
-        "</table><h2>Scores</h2>", _svg_histogram(histogram(rs)),
+        *(
+            f"<tr><td>{esc(k)}</td><td class='n'>{v}</td></tr>"
+            for k, v in sorted(st["statuses"].items())
+        ),
+        "</table><h2>Scores</h2>",
+        _svg_histogram(histogram(rs)),
         "<h2>Pass rate per check</h2><table><tr><th>check</th><th>passed</th><th>rate</th>"
         "<th></th></tr>",
     ]
     for cid, ok, total in check_pass_rates(rs):
         rate = 100 * ok / total if total else 0
-        out.append(f"<tr><td><code>{esc(cid)}</code></td><td class='n'>{ok}/{total}</td>"
-                   f"<td class='n'>{rate:.0f} %</td><td><span class='bar' "
-                   f"style='width:{rate * 2:.0f}px'></span></td></tr>")
+        out.append(
+            f"<tr><td><code>{esc(cid)}</code></td><td class='n'>{ok}/{total}</td>"
+            f"<td class='n'>{rate:.0f} %</td><td><span class='bar' "
+            f"style='width:{rate * 2:.0f}px'></span></td></tr>"
+        )
     out.append("</table>")
     diags = common_diagnoses(rs)
     if diags:
-        out.append("<h2>Most common diagnoses</h2><table><tr><th>diagnosis</th><th>count</th>"
-                   "</tr>")
+        out.append("<h2>Most common diagnoses</h2><table><tr><th>diagnosis</th><th>count</th></tr>")
         out += [f"<tr><td>{esc(d)}</td><td class='n'>{c}</td></tr>" for d, c in diags]
         out.append("</table>")
     amb = _ambiguous(rs)
     if amb:
         out.append("<h2>Ambiguous picks</h2><ul>")
-        out += [f"<li>{esc(_who(r))}: {esc(str((r.get('batch') or {}).get('pick', '')))}</li>"
-                for r in amb]
+        out += [
+            f"<li>{esc(_who(r))}: {esc(str((r.get('batch') or {}).get('pick', '')))}</li>"
+            for r in amb
+        ]
         out.append("</ul>")
     out.append("<h2>Look-alike submissions</h2>")
     if clusters:
         names = _names(rs)
-        out.append("<p>Identical or near-identical token streams (comments, whitespace and "
-                   "identifiers normalized): for a human look, not a verdict.</p><table><tr>"
-                   "<th>kind</th><th>similarity</th><th>submissions</th></tr>")
+        out.append(
+            "<p>Identical or near-identical token streams (comments, whitespace and "
+            "identifiers normalized): for a human look, not a verdict.</p><table><tr>"
+            "<th>kind</th><th>similarity</th><th>submissions</th></tr>"
+        )
         for c in clusters:
             who = "<br>".join(esc(names.get(str(m), str(m))) for m in c.get("members", []))
-            out.append(f"<tr><td>{esc(str(c.get('kind')))}</td>"
-                       f"<td class='n'>{_f(c.get('similarity')):.2f}</td><td>{who}</td></tr>")
+            out.append(
+                f"<tr><td>{esc(str(c.get('kind')))}</td>"
+                f"<td class='n'>{_f(c.get('similarity')):.2f}</td><td>{who}</td></tr>"
+            )
         out.append("</table>")
     else:
         out.append("<p>None found.</p>")

@@ -9,4 +9,4 @@ checks:
   shadow_placement:    {weight: 25, pass: 0.85, zero: 0.4, required: true}
   shadow_ambient_only: {weight: 15, pass: 0.03, zero: 0.3, required: true}
   no_acne:             {weight: 10, pass: 0.01, zero: 0.1, required: true}
-  image_match:         {weight: 10, pass: 0.95, zero: 0.7}
+  image_match:         {weight: 10, pass: 0.98, zero: 0.8}

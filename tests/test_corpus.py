@@ -1,0 +1,113 @@
+"""Every corpus shader gets the verdict its header expects, and the thresholds keep a margin.
+
+tests/corpus/<exercise>/*: `// expect: pass|fail`, `// fails: <checks that must fail>`,
+`// status: graded|compile_error|timeout`. Timeout cases go through api.check (a child process
+with a wall-clock limit); the rest through one in-process Grader per exercise.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from grader import api, checks
+from grader.corpus import Case, load_corpus
+from grader.engine import Grader
+from grader.paths import EXERCISES
+
+ROOT = Path(__file__).resolve().parent.parent
+CASES = [c for ex in EXERCISES for c in load_corpus(ROOT / "tests" / "corpus" / ex, ex)]
+# Thresholds sit between the worst correct shader and the best mistake by at least this factor
+# (in the measure's own scale: distances for "lower is better", 1 - value for "higher").
+MARGIN = 2.0
+
+
+@pytest.fixture(scope="module")
+def graders() -> Any:
+    made = {ex: Grader(exercise=ex) for ex in EXERCISES}
+    yield made
+    for g in made.values():
+        g.close()
+
+
+_reports: dict[Path, dict[str, Any]] = {}
+
+
+def grade(graders: Any, case: Case) -> dict[str, Any]:
+    if case.file not in _reports:
+        if case.status == "timeout":
+            _reports[case.file] = api.check(path=case.file, exercise=case.exercise, timeout=4.0)
+        else:
+            _reports[case.file] = graders[case.exercise].grade(
+                source=case.file.read_bytes(), submission=case.file.name
+            )
+    return _reports[case.file]
+
+
+def test_corpus_is_big_enough() -> None:
+    for ex in EXERCISES:
+        ok = [c for c in CASES if c.exercise == ex and c.expect_pass]
+        bad = [c for c in CASES if c.exercise == ex and not c.expect_pass]
+        assert len(ok) >= 6 and len(bad) >= 12, f"{ex}: {len(ok)} correct, {len(bad)} mistakes"
+
+
+@pytest.mark.parametrize("case", CASES, ids=[f"{c.exercise}/{c.file.name}" for c in CASES])
+def test_corpus_verdict(graders: Any, case: Case) -> None:
+    report = grade(graders, case)
+    summary = ", ".join(
+        f"{c['id']}={'ok' if c['passed'] else 'FAIL'}({c.get('value', '-')})"
+        for c in report["checks"]
+    )
+    assert report["status"] == case.status, (
+        f"status {report['status']}, expected {case.status}: {summary}"
+    )
+    assert [c["id"] for c in report["checks"]] == list(checks.ids(case.exercise))
+    assert report["passed"] is case.expect_pass, (
+        f"passed={report['passed']} ({report['score']}): {summary}"
+    )
+    failed = {c["id"] for c in report["checks"] if not c["passed"]}
+    missing = set(case.fails) - failed
+    assert not missing, f"these checks should fail but passed: {sorted(missing)}; {summary}"
+    if case.expect_pass:
+        assert report["score"] == report["max_score"], f"score {report['score']}: {summary}"
+        assert not report.get("diagnoses"), f"a correct shader got diagnoses {report['diagnoses']}"
+
+
+def _gap(value: float, threshold: float, higher: bool) -> float:
+    """How far a value is from the threshold, as a distance in the measure's scale."""
+    return abs((1 - value) / (1 - threshold)) if higher else abs(value / threshold)
+
+
+@pytest.mark.parametrize("exercise", EXERCISES)
+def test_thresholds_keep_a_margin(graders: Any, exercise: str) -> None:
+    """For each check: worst correct value and best must-fail value, both far from the threshold."""
+    cases = [c for c in CASES if c.exercise == exercise and c.status == "graded"]
+    problems = []
+    for cid in checks.ids(exercise)[1:]:
+        higher = checks.get(cid).HIGHER_IS_BETTER
+        ok = [grade(graders, c) for c in cases if c.expect_pass]
+        bad = [grade(graders, c) for c in cases if cid in c.fails]
+        ok_vals = [next(x for x in r["checks"] if x["id"] == cid)["value"] for r in ok]
+        bad_vals = [next(x for x in r["checks"] if x["id"] == cid)["value"] for r in bad]
+        threshold = next(x for x in ok[0]["checks"] if x["id"] == cid)["threshold"]
+        worst_ok = min(ok_vals) if higher else max(ok_vals)
+        if not higher and threshold == 0.0:  # an exact measure (e.g. the share of NaN pixels)
+            if worst_ok != 0.0 or (bad_vals and min(bad_vals) == 0.0):
+                problems.append(f"{cid}: exact measure, correct {worst_ok}, mistakes {bad_vals}")
+            continue
+        if higher:
+            ok_margin = (1 - threshold) / max(1 - worst_ok, 1e-9)
+        else:
+            ok_margin = threshold / max(worst_ok, 1e-9)
+        if ok_margin < MARGIN:
+            problems.append(f"{cid}: worst correct {worst_ok:.4g} too close to {threshold}")
+        if bad_vals:
+            best_bad = max(bad_vals) if higher else min(bad_vals)
+            bad_margin = (
+                (max(1 - best_bad, 0) / (1 - threshold)) if higher else best_bad / threshold
+            )
+            if bad_margin < MARGIN:
+                problems.append(f"{cid}: best mistake {best_bad:.4g} too close to {threshold}")
+    assert not problems, "; ".join(problems)

@@ -26,7 +26,7 @@ from grader.shaders import CompileFailure, Message, compile_hint, parse_driver_l
 from grader.submission import Submission, SubmissionError, load
 
 SCHEMA_VERSION = 1
-DEFAULT_SIZE = 192
+DEFAULT_SIZE = 128
 DIAGNOSIS_SIZE = 64
 DIAGNOSIS_VARIANTS = {
     "normal-mapping": ("full", "diffuse", "specular"),
@@ -141,27 +141,48 @@ class Grader:
         return self._fixed
 
     def _diagnosis_renders(self) -> dict[str, Any]:
+        """Small renders of the references and known mistakes, cached on disk per cache key.
+
+        They depend only on our own files and the driver (both in the key), so a cold ``check``
+        reads them instead of compiling and rendering every mistake again.
+        """
         fixed = self.fixed()
+        if self._diag is None:
+            self._diag = Renderer(self.ctx, self.scene, size=DIAGNOSIS_SIZE)
         if "diag" not in fixed:
-            self._diag = r = Renderer(self.ctx, self.scene, size=DIAGNOSIS_SIZE)
-            variants = DIAGNOSIS_VARIANTS[self.exercise]
-            sets: dict[str, RenderSet] = {}
-            for name, f in reference_files(self.exercise).items():
-                prog = self._compile_file(r, f)
-                sets[f"reference:{name}"] = self._render_set(
-                    r, prog, variants=variants, stress=False
-                )
-                r.release_program(prog)
-            for m in self.mistakes:
-                prog = r.program(m.source)
-                sets[m.id] = self._render_set(r, prog, variants=variants, stress=False)
-                r.release_program(prog)
+            cache = paths.cache_dir() / f"diagnosis-{self.exercise}-{self.cache_key}.npz"
+            sets = _load_sets(cache)
+            if sets is None:
+                sets = self._render_diagnosis_sets()
+                _save_sets(cache, sets)
+            r = self._diag
             cover = {
                 p.name: r.render(r.analysis_program(), p)[..., 3] > 0.5
                 for p in self.scene.select("canonical")
             }
             fixed["diag"] = {"sets": sets, "cover": cover}
         return dict(fixed["diag"])
+
+    def _render_diagnosis_sets(self) -> dict[str, RenderSet]:
+        assert self._diag is not None
+        r = self._diag
+        variants = DIAGNOSIS_VARIANTS[self.exercise]
+        sets: dict[str, RenderSet] = {}
+        sources = {
+            f"reference:{n}": f.read_text(encoding="utf-8")
+            for n, f in reference_files(self.exercise).items()
+        }
+        sources |= {m.id: m.source for m in self.mistakes}
+        for name, src in sources.items():
+            prog = r.program(src)
+            sets[name] = RenderSet(
+                {
+                    k: v[..., :3].astype(np.float16)
+                    for k, v in self._render_set(r, prog, variants=variants, stress=False).items()
+                }
+            )
+            r.release_program(prog)
+        return sets
 
     # -- grading --------------------------------------------------------------------------
 
@@ -324,6 +345,36 @@ class Grader:
         if self._diag is not None:
             self._diag.release()
         self.renderer.release()
+
+
+def _load_sets(path: Path) -> dict[str, RenderSet] | None:
+    """Render sets from our own cache file (numpy arrays only: never a pickle)."""
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            sets: dict[str, RenderSet] = {}
+            for key in data.files:
+                name, variant, pose = key.split("|")
+                sets.setdefault(name, RenderSet())[(variant, pose)] = data[key]
+            return sets
+    except (OSError, ValueError, KeyError):
+        return None
+
+
+def _save_sets(path: Path, sets: dict[str, RenderSet]) -> None:
+    """Write atomically; a cache that cannot be written only costs time."""
+    import os
+    import tempfile
+
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz")
+        with os.fdopen(fd, "wb") as fh:
+            np.savez(
+                fh, **{f"{n}|{v}|{p}": a for n, rs in sets.items() for (v, p), a in rs.items()}
+            )
+        os.replace(tmp, path)
+    except OSError:
+        pass
 
 
 def run_checks(ev: Evidence, rubric: Rubric) -> list[dict[str, Any]]:

@@ -369,9 +369,11 @@ def _save_sets(path: Path, sets: dict[str, RenderSet]) -> None:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz")
         with os.fdopen(fd, "wb") as fh:
-            np.savez(
-                fh, **{f"{n}|{v}|{p}": a for n, rs in sets.items() for (v, p), a in rs.items()}
-            )
+            arrays: dict[str, Any] = {
+                f"{n}|{v}|{p}": a for n, rs in sets.items() for (v, p), a in rs.items()
+            }
+            savez: Any = np.savez  # numpy's stub types **kwds as its allow_pickle flag
+            savez(fh, **arrays)
         os.replace(tmp, path)
     except OSError:
         pass

@@ -161,7 +161,7 @@ def _render_child(
     return {"files": files, "sheet": str(sheet), "seconds": time.perf_counter() - start}
 
 
-CHECK_TIMEOUT = 30.0
+CHECK_TIMEOUT = 15.0  # cold grading takes ~1 s; a student waits no longer than this
 
 
 def check(

@@ -191,6 +191,77 @@ def check(
     ctx.exit(int(ExitStatus.PASSED if report["passed"] else ExitStatus.NOT_PASSED))
 
 
+@main.command()
+@click.argument("path", type=click.Path(path_type=Path))
+@click.option("--exercise", type=EXERCISE, required=True, help="Exercise id.")
+@click.option(
+    "--out",
+    type=click.Path(path_type=Path, file_okay=False),
+    required=True,
+    help="Output folder; a rerun into it grades only what is missing or changed.",
+)
+@click.option("--jobs", type=click.IntRange(1, 256), help="Worker processes (default: the cores).")
+@click.option(
+    "--worksheet",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="Moodle's exported grading worksheet (CSV) to fill in.",
+)
+@click.option(
+    "--timeout",
+    type=click.FloatRange(0.1, 3600),
+    default=None,
+    help="Seconds one submission may take (default: the batch's own).",
+)
+@click.option("--size", type=click.IntRange(32, 1024), default=None, help="Render size.")
+@click.option("--rubric", type=click.Path(path_type=Path, dir_okay=False, exists=True))
+@click.option(
+    "--progress/--no-progress",
+    default=None,
+    help="Progress bar (default: on a terminal) or plain lines.",
+)
+@click.pass_context
+def batch(
+    ctx: click.Context,
+    path: Path,
+    exercise: str,
+    out: Path,
+    jobs: int | None,
+    worksheet: Path | None,
+    timeout: float | None,
+    size: int | None,
+    rubric: Path | None,
+    progress: bool | None,
+) -> None:
+    """Grade every submission in PATH: a Moodle "download all submissions" zip or a folder."""
+    from grader.batch import run_batch
+
+    kwargs: dict[str, object] = {"timeout": timeout} if timeout is not None else {}
+    try:
+        result = run_batch(
+            path=path,
+            exercise=exercise,
+            out=out,
+            jobs=jobs,
+            worksheet=worksheet,
+            size=size,
+            rubric=rubric,
+            progress=progress,
+            **kwargs,
+        )  # type: ignore[arg-type]
+    except Exception as exc:
+        _fail(ctx, exc)
+        return
+    click.echo(
+        f"{result.total} submissions ({result.layout or 'folder'}): {result.graded} graded, "
+        f"{result.cached} already current, {result.failed} without a gradable shader; "
+        f"{result.seconds:.1f} s"
+    )
+    for w in (*result.warnings, *result.worksheet_warnings):
+        click.echo(f"warning: {w}", err=True)
+    for name, p in sorted(result.paths.items()):
+        click.echo(f"wrote {p}")
+
+
 def run(argv: list[str] | None = None) -> int:
     """Run the CLI in-process and return its exit status (for tests)."""
     try:

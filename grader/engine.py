@@ -184,6 +184,11 @@ class Grader:
             r.release_program(prog)
         return sets
 
+    def warm(self) -> None:
+        """Make every student-independent render now (batch workers: before timing starts)."""
+        self.fixed()
+        self._diagnosis_renders()
+
     # -- grading --------------------------------------------------------------------------
 
     def grade(
@@ -201,13 +206,18 @@ class Grader:
         try:
             sub = load(data=source, name=submission, language=language)
         except SubmissionError as exc:
-            return failure_report(
+            report = failure_report(
                 exercise=self.exercise,
                 submission=submission,
                 status="invalid_input",
                 message=str(exc),
                 rubric=self.rubric,
             )
+            if html is not None:
+                from grader.report import html as html_writer
+
+                html_writer.write(html, report)
+            return report
         try:
             prepared = prepare(sub, exercise=self.exercise, entry=entry)
             timings["translate"] = prepared.translate_seconds
@@ -242,7 +252,11 @@ class Grader:
                 sub=sub,
             )
             report["renderer"] = self.info
-            return report
+            if html is not None:
+                from grader.report import html as html_writer
+
+                html_writer.write(html, report)
+            return plain(report)
         t = time.perf_counter()
         ev = Evidence(
             self.exercise,
@@ -281,7 +295,7 @@ class Grader:
             timings["html"] = time.perf_counter() - t
         timings["total"] = time.perf_counter() - start
         report["timings"] = {k: round(v, 4) for k, v in timings.items()}
-        return report
+        return plain(report)
 
     def diagnose(
         self, prepared: Prepared, failed: set[str], sub: Submission
@@ -300,28 +314,38 @@ class Grader:
             )
         finally:
             self._diag.release_program(prog)
-        cover = diag["cover"]
-
-        def distance(other: RenderSet) -> float:
-            return float(
-                np.mean(
-                    [
-                        metrics.masked_mean(metrics.abs_diff(img, other[key]), cover[key[1]])
-                        for key, img in student.items()
-                    ]
-                )
+        keys = list(student)
+        if "stack" not in diag:  # every set's renders as one array, in the student's key order
+            names = list(diag["sets"])
+            stack = np.stack([np.stack([diag["sets"][n][k] for k in keys]) for n in names])
+            weights = np.stack([diag["cover"][k[1]] for k in keys]).astype(np.float32)
+            weights /= np.maximum(weights.sum(axis=(1, 2), keepdims=True), 1.0)
+            diag.update(names=names, stack=stack.astype(np.float32), weights=weights)
+            self.fixed()["diag"] = diag
+        mine = np.stack([metrics.finite(student[k])[..., :3] for k in keys])
+        # mean absolute difference per render over the covered pixels, then over the renders
+        diff = np.abs(diag["stack"] - mine[None]).mean(axis=-1)
+        dist = dict(
+            zip(
+                diag["names"],
+                (diff * diag["weights"][None]).sum(axis=(2, 3)).mean(axis=1),
+                strict=True,
             )
+        )
 
-        d_ref = min(distance(s) for n, s in diag["sets"].items() if n.startswith("reference:"))
+        def distance(name: str) -> float:
+            return float(dist[name])
+
+        d_ref = min(distance(n) for n in diag["names"] if n.startswith("reference:"))
         by_id = {m.id: m for m in self.mistakes}
         found = []
-        for mid, renders in diag["sets"].items():
+        for mid in diag["names"]:
             if mid.startswith("reference:"):
                 continue
             m: Mistake = by_id[mid]
             if m.language and m.language != sub.language:
                 continue
-            d = distance(renders)
+            d = distance(mid)
             if d < 0.6 * d_ref and failed & set(m.checks):
                 found.append((d, m))
         found.sort(key=lambda x: x[0])
@@ -377,6 +401,15 @@ def _save_sets(path: Path, sets: dict[str, RenderSet]) -> None:
         os.replace(tmp, path)
     except OSError:
         pass
+
+
+def plain(report: dict[str, Any]) -> dict[str, Any]:
+    """The report as plain JSON types (numpy scalars become floats), as every writer expects."""
+    import json
+
+    from grader.worker import jsonable
+
+    return dict(json.loads(json.dumps(report, default=jsonable, allow_nan=False)))
 
 
 def run_checks(ev: Evidence, rubric: Rubric) -> list[dict[str, Any]]:

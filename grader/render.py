@@ -88,6 +88,7 @@ class Renderer:
         self._depth_maps: dict[tuple[str, bool], Any] = {}
         self._analysis: Program | None = None
         self._empty: Any = None
+        self._view_proj: dict[str, np.ndarray] = {}
         needed = {ATTRIBUTES[a] for a in ATTRIBUTES if a in scene.vertex_shader}
         for obj in scene.objects:
             mesh = build_mesh(obj.mesh)
@@ -240,12 +241,15 @@ class Renderer:
         shadow_tex = None
         if "shadow_depth" in scene.passes:
             shadow_tex = self._empty_map() if empty_shadow else self.depth_map(pose, d3d=d3d)
-        view = geometry.look_at(pose.eye, pose.target)
-        proj = geometry.perspective(scene.camera.fov, 1.0, scene.camera.near, scene.camera.far)
+        view_proj = self._view_proj.get(pose.name)
+        if view_proj is None:
+            view = geometry.look_at(pose.eye, pose.target)
+            proj = geometry.perspective(scene.camera.fov, 1.0, scene.camera.near, scene.camera.far)
+            view_proj = self._view_proj[pose.name] = proj @ view
         self.target.use()
         ctx.enable(ctx.DEPTH_TEST | ctx.CULL_FACE)
         ctx.cull_face = "back"
-        self._set(prog, "viewProj", proj @ view)
+        self._set(prog, "viewProj", view_proj)
         for name, value in uniforms.items():
             self._set(prog, name, value)
         if shadow_tex is not None:

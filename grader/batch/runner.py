@@ -38,7 +38,7 @@ from grader.batch.worker import load_object
 from grader.errors import GraderError
 from grader.paths import EXERCISES, TEMPLATES
 
-DEFAULT_TIMEOUT = 20.0
+DEFAULT_TIMEOUT = 6.0  # a correct submission takes ~0.3 s; the corpus' heavy ones run minutes
 DEFAULT_FACTORY = "grader.engine:Grader"
 #: Bump when the batch's own part of a report changes meaning (invalidates every cache entry).
 CACHE_VERSION = 1

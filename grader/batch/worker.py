@@ -91,6 +91,9 @@ def main(argv: list[str] | None = None) -> int:
     try:
         factory: Callable[..., Any] = load_object(args.factory)
         grader = factory(exercise=args.exercise, size=args.size, rubric=args.rubric)
+        warm = getattr(grader, "warm", None)
+        if callable(warm):  # render what does not depend on the student before the clock runs
+            warm()
         cache_key = str(getattr(grader, "cache_key", ""))
     except BaseException as exc:  # anything: report it, the parent decides
         _send(

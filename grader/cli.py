@@ -191,6 +191,15 @@ def check(
     ctx.exit(int(ExitStatus.PASSED if report["passed"] else ExitStatus.NOT_PASSED))
 
 
+def _batch_defaults() -> dict[str, object]:
+    from grader.batch import run_batch
+
+    return api.defaults(run_batch)
+
+
+_BATCH = _batch_defaults()
+
+
 @main.command()
 @click.argument("path", type=click.Path(path_type=Path))
 @click.option("--exercise", type=EXERCISE, required=True, help="Exercise id.")
@@ -209,8 +218,9 @@ def check(
 @click.option(
     "--timeout",
     type=click.FloatRange(0.1, 3600),
-    default=None,
-    help="Seconds one submission may take (default: the batch's own).",
+    default=_BATCH["timeout"],
+    show_default=True,
+    help="Seconds one submission may take.",
 )
 @click.option("--size", type=click.IntRange(32, 1024), default=None, help="Render size.")
 @click.option("--rubric", type=click.Path(path_type=Path, dir_okay=False, exists=True))
@@ -227,7 +237,7 @@ def batch(
     out: Path,
     jobs: int | None,
     worksheet: Path | None,
-    timeout: float | None,
+    timeout: float,
     size: int | None,
     rubric: Path | None,
     progress: bool | None,
@@ -235,7 +245,6 @@ def batch(
     """Grade every submission in PATH: a Moodle "download all submissions" zip or a folder."""
     from grader.batch import run_batch
 
-    kwargs: dict[str, object] = {"timeout": timeout} if timeout is not None else {}
     try:
         result = run_batch(
             path=path,
@@ -246,8 +255,8 @@ def batch(
             size=size,
             rubric=rubric,
             progress=progress,
-            **kwargs,
-        )  # type: ignore[arg-type]
+            timeout=timeout,
+        )
     except Exception as exc:
         _fail(ctx, exc)
         return
@@ -258,7 +267,7 @@ def batch(
     )
     for w in (*result.warnings, *result.worksheet_warnings):
         click.echo(f"warning: {w}", err=True)
-    for name, p in sorted(result.paths.items()):
+    for _, p in sorted(result.paths.items()):
         click.echo(f"wrote {p}")
 
 

@@ -28,6 +28,7 @@ from grader.submission import Submission, SubmissionError, load
 SCHEMA_VERSION = 1
 DEFAULT_SIZE = 128
 DIAGNOSIS_SIZE = 64
+PICTURE_SIZE = 256
 DIAGNOSIS_VARIANTS = {
     "normal-mapping": ("full", "diffuse", "specular"),
     "shadow-mapping": ("full",),
@@ -74,6 +75,8 @@ class Grader:
         self.info = gl.renderer_info(self.ctx)
         self.renderer = Renderer(self.ctx, self.scene, size=self.size)
         self._diag: Renderer | None = None
+        self._pict: Renderer | None = None
+        self._pict_refs: dict[str, Program] = {}
         self._fixed: dict[str, Any] | None = None
         self.cache_key = hashlib.sha256(
             "|".join(
@@ -184,6 +187,41 @@ class Grader:
             r.release_program(prog)
         return sets
 
+    def pictures(self, prepared: Prepared, reference: str) -> list[dict[str, Any]]:
+        """Per canonical pose: reference, student and a difference heat map, as PNG bytes.
+
+        Rendered again at PICTURE_SIZE: the grading size is chosen for speed, the report's
+        pictures for a person's eyes.
+        """
+        from grader import images
+
+        if self._pict is None:
+            self._pict = Renderer(self.ctx, self.scene, size=PICTURE_SIZE)
+        r = self._pict
+        if reference not in self._pict_refs:
+            self._pict_refs[reference] = self._compile_file(
+                r, reference_files(self.exercise)[reference]
+            )
+        prog = r.program(prepared.glsl)
+        out = []
+        try:
+            for pose in self.scene.select("canonical"):
+                s = r.render(prog, pose, d3d=prepared.d3d)
+                ref = r.render(self._pict_refs[reference], pose)
+                diff = metrics.abs_diff(s, ref)
+                out.append(
+                    {
+                        "pose": pose.name,
+                        "reference": images.to_png_bytes(ref, compress_level=1),
+                        "student": images.to_png_bytes(s, compress_level=1),
+                        "difference": images.to_png_bytes(images.heat(diff), compress_level=1),
+                        "max_difference": round(float(diff.max()), 4),
+                    }
+                )
+        finally:
+            r.release_program(prog)
+        return out
+
     def warm(self) -> None:
         """Make every student-independent render now (batch workers: before timing starts)."""
         self.fixed()
@@ -291,7 +329,7 @@ class Grader:
             t = time.perf_counter()
             from grader.report import html as html_writer
 
-            html_writer.write(html, report, pictures(ev))
+            html_writer.write(html, report, self.pictures(prepared, checks.closest_reference(ev)))
             timings["html"] = time.perf_counter() - t
         timings["total"] = time.perf_counter() - start
         report["timings"] = {k: round(v, 4) for k, v in timings.items()}
@@ -366,8 +404,11 @@ class Grader:
         ][:3]
 
     def close(self) -> None:
-        if self._diag is not None:
-            self._diag.release()
+        for prog in self._pict_refs.values():
+            prog.release()
+        for r in (self._diag, self._pict):
+            if r is not None:
+                r.release()
         self.renderer.release()
 
 
@@ -549,27 +590,6 @@ def failure_report(
         c["message"] = f"not graded: {message}"
     report["message"] = message
     return report
-
-
-def pictures(ev: Evidence) -> list[dict[str, Any]]:
-    """Per canonical pose: reference, student and difference heat map as PNG bytes (for HTML)."""
-    from grader import images
-
-    best = checks.closest_reference(ev)
-    out = []
-    for pose in ev.canonical:
-        s, r = ev.student.at("full", pose), ev.refs[best].at("full", pose)
-        diff = metrics.abs_diff(s, r)
-        out.append(
-            {
-                "pose": pose.name,
-                "reference": images.to_png_bytes(r, compress_level=1),
-                "student": images.to_png_bytes(s, compress_level=1),
-                "difference": images.to_png_bytes(images.heat(diff), compress_level=1),
-                "max_difference": round(float(diff.max()), 4),
-            }
-        )
-    return out
 
 
 __all__ = ["DEFAULT_SIZE", "Grader", "Pose", "failure_report"]

@@ -101,6 +101,7 @@ class Grader:
         d3d: bool = False,
         variants: tuple[str, ...] | None = None,
         stress: bool = True,
+        samplers: dict[str, Any] | None = None,
     ) -> RenderSet:
         out = RenderSet()
         for pose in self.scene.select("canonical"):
@@ -111,6 +112,7 @@ class Grader:
                     overrides=self.scene.variants[v],
                     d3d=d3d,
                     empty_shadow=v in self.scene.empty_shadow,
+                    samplers=samplers,
                 )
         if stress:
             for pose in self.scene.select("stress"):
@@ -121,6 +123,7 @@ class Grader:
                         overrides=self.scene.variants[v],
                         d3d=d3d,
                         empty_shadow=v in self.scene.empty_shadow,
+                        samplers=samplers,
                     )
         return out
 
@@ -206,7 +209,7 @@ class Grader:
         out = []
         try:
             for pose in self.scene.select("canonical"):
-                s = r.render(prog, pose, d3d=prepared.d3d)
+                s = r.render(prog, pose, d3d=prepared.d3d, samplers=prepared.sampler_states)
                 ref = r.render(self._pict_refs[reference], pose)
                 diff = metrics.abs_diff(s, ref)
                 out.append(
@@ -273,7 +276,9 @@ class Grader:
             fixed = self.fixed()
             t = time.perf_counter()
             try:
-                student = self._render_set(self.renderer, prog, d3d=prepared.d3d)
+                student = self._render_set(
+                    self.renderer, prog, d3d=prepared.d3d, samplers=prepared.sampler_states
+                )
             except ShaderBuildError as exc:
                 raise CompileFailure(
                     [Message(None, exc.log)], "Declare each uniform with the type SPEC §2 gives it."
@@ -349,6 +354,7 @@ class Grader:
                 d3d=prepared.d3d,
                 variants=DIAGNOSIS_VARIANTS[self.exercise],
                 stress=False,
+                samplers=prepared.sampler_states,
             )
         finally:
             self._diag.release_program(prog)

@@ -89,6 +89,7 @@ class Renderer:
         self._analysis: Program | None = None
         self._empty: Any = None
         self._view_proj: dict[str, np.ndarray] = {}
+        self._samplers: dict[tuple[str, str], Any] = {}
         needed = {ATTRIBUTES[a] for a in ATTRIBUTES if a in scene.vertex_shader}
         for obj in scene.objects:
             mesh = build_mesh(obj.mesh)
@@ -230,10 +231,12 @@ class Renderer:
         overrides: dict[str, UniformValue] | None = None,
         d3d: bool = False,
         empty_shadow: bool = False,
+        samplers: dict[str, Any] | None = None,
     ) -> np.ndarray:
         """One float image (H, W, 4), top row first, of ``prog`` at ``pose``.
 
         ``empty_shadow`` binds a shadow map that stores xMaxDepth everywhere: nothing is shadowed.
+        ``samplers`` maps texture names to an HLSL submission's sampler states (filter, address).
         """
         scene, ctx = self.scene, self.ctx
         uniforms = pose_uniforms(scene, pose)
@@ -259,12 +262,45 @@ class Renderer:
             shadow_tex.use(location=TEXTURE_UNITS["shadowMap"])
         for name, unit in TEXTURE_UNITS.items():
             self._set(prog, name, unit)
-        for obj in self.objects:
-            self._set(prog, "model", obj["model"])
-            for name, tex in obj["textures"].items():
-                tex.use(location=TEXTURE_UNITS[name])
-            self._vao(obj, prog).render()
+        bound = [
+            self._sampler(state).use(location=TEXTURE_UNITS[name]) or TEXTURE_UNITS[name]
+            for name, state in (samplers or {}).items()
+            if name in TEXTURE_UNITS
+        ]
+        try:
+            for obj in self.objects:
+                self._set(prog, "model", obj["model"])
+                for name, tex in obj["textures"].items():
+                    tex.use(location=TEXTURE_UNITS[name])
+                self._vao(obj, prog).render()
+        finally:
+            for unit in bound:
+                self._sampler_clear(unit)
         return self.target.read()
+
+    def _sampler(self, state: Any) -> Any:
+        """A GL sampler object for an HLSL sampler_state (filter and address mode), cached."""
+        key = (state.filter, state.address)
+        sampler = self._samplers.get(key)
+        if sampler is None:
+            ctx = self.ctx
+            filt = {
+                "nearest": (ctx.NEAREST, ctx.NEAREST),
+                "linear": (ctx.LINEAR, ctx.LINEAR),
+                "mipmap": (ctx.LINEAR_MIPMAP_LINEAR, ctx.LINEAR),
+            }[state.filter]
+            wrap = state.address in ("wrap", "mirror")  # no mirrored repeat in moderngl: wrap
+            border = (0.0, 0.0, 0.0, 0.0) if state.address == "border" else None
+            sampler = self.res.add(
+                ctx.sampler(repeat_x=wrap, repeat_y=wrap, filter=filt, border_color=border)
+            )
+            self._samplers[key] = sampler
+        return sampler
+
+    def _sampler_clear(self, unit: int) -> None:
+        for sampler in self._samplers.values():
+            sampler.clear(location=unit)
+            return
 
     def release_program(self, prog: Program) -> None:
         """Release a program and the vertex arrays made for it."""

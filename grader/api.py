@@ -274,6 +274,53 @@ def _check_child(
         grader.close()
 
 
+def calibrate(
+    *,
+    exercises: tuple[str, ...] = paths.EXERCISES,
+    sizes: tuple[int, ...] = (64, 96, 128, 192, 256),
+    pose_sets: tuple[str, ...] = ("all", "half"),
+    corpus: tuple[Path, ...] = (),
+    out: Path = paths.ROOT / "docs",
+    command: str = "shader-grader calibrate",
+    progress: Any = None,
+) -> list[Path]:
+    """Grade the corpus per render size and pose set; write docs/calibration.{md,csv,png}."""
+    from grader import calibrate as cal
+    from grader.engine import DEFAULT_SIZE, POSE_SETS
+
+    for ex in exercises:
+        if ex not in paths.EXERCISES:
+            raise UsageError(f"unknown exercise {ex!r}")
+    for ps in pose_sets:
+        if ps not in POSE_SETS:
+            raise UsageError(f"unknown pose set {ps!r}; choose from {', '.join(POSE_SETS)}")
+    for sz in sizes:
+        if not 32 <= sz <= 1024:
+            raise UsageError(f"render sizes must be 32..1024, got {sz}")
+    for folder in corpus:
+        if not folder.is_dir():
+            raise UsageError(f"no corpus folder {folder}")
+    results = cal.calibrate(
+        exercises=exercises, sizes=sizes, pose_sets=pose_sets, corpus=corpus, progress=progress
+    )
+    return cal.write(results, out, default_size=DEFAULT_SIZE, command=command)
+
+
+def bench(
+    *,
+    exercises: tuple[str, ...] = paths.EXERCISES,
+    n: int = 40,
+    repeat: int = 7,
+    jobs: int | None = None,
+) -> list[Any]:
+    """Per-stage timings, batch throughput, peak memory, grader/bare-render ratio."""
+    from grader import bench as b
+
+    if n < 1 or repeat < 1:
+        raise UsageError("--n and --repeat must be at least 1")
+    return [b.bench(exercise=ex, n=n, repeat=repeat, jobs=jobs) for ex in exercises]
+
+
 def defaults(fn: Any) -> dict[str, Any]:
     """Keyword defaults of a core function, for the CLI's option defaults."""
     return {

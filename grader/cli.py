@@ -11,6 +11,7 @@ import os
 import sys
 import traceback
 from pathlib import Path
+from typing import Any
 
 import click
 
@@ -269,6 +270,116 @@ def batch(
         click.echo(f"warning: {w}", err=True)
     for _, p in sorted(result.paths.items()):
         click.echo(f"wrote {p}")
+
+
+_CAL = api.defaults(api.calibrate)
+
+
+@main.command()
+@click.option("--exercise", type=EXERCISE, multiple=True, help="Exercise(s); default: both.")
+@click.option(
+    "--sizes",
+    default=",".join(map(str, _CAL["sizes"])),
+    show_default=True,
+    help="Render sizes to try, comma-separated.",
+)
+@click.option(
+    "--pose-sets",
+    default=",".join(_CAL["pose_sets"]),
+    show_default=True,
+    help="Pose sets to try: all (every canonical pose) and/or half.",
+)
+@click.option(
+    "--corpus",
+    type=click.Path(path_type=Path, file_okay=False),
+    multiple=True,
+    help="Corpus folder(s) holding <exercise>/ subfolders (default: tests/corpus).",
+)
+@click.option(
+    "--out",
+    type=click.Path(path_type=Path, file_okay=False),
+    default=_CAL["out"],
+    show_default=True,
+    help="Where calibration.md/.csv/.png go.",
+)
+@click.pass_context
+def calibrate(
+    ctx: click.Context,
+    exercise: tuple[str, ...],
+    sizes: str,
+    pose_sets: str,
+    corpus: tuple[Path, ...],
+    out: Path,
+) -> None:
+    """Error against run time: grade the corpus at each render size and pose set."""
+    try:
+        size_list = tuple(int(x) for x in sizes.split(",") if x.strip())
+    except ValueError:
+        _fail(ctx, api.UsageError(f"--sizes must be whole numbers separated by commas: {sizes!r}"))
+        return
+    command = "shader-grader calibrate" + "".join(f" --exercise {e}" for e in exercise)
+    command += f" --sizes {sizes} --pose-sets {pose_sets}"
+
+    def progress(st: Any) -> None:
+        click.echo(
+            f"{st.exercise} size {st.size} poses {st.pose_set}: {st.errors} wrong verdicts, "
+            f"smallest margin {st.smallest_margin[1]:.2f} ({st.smallest_margin[0]}), "
+            f"{st.per_submission * 1e3:.0f} ms per submission"
+        )
+
+    try:
+        files = api.calibrate(
+            exercises=exercise or _CAL["exercises"],
+            sizes=size_list,
+            pose_sets=tuple(p for p in pose_sets.split(",") if p),
+            corpus=corpus,
+            out=out,
+            command=command,
+            progress=progress,
+        )
+    except Exception as exc:
+        _fail(ctx, exc)
+        return
+    for f in files:
+        click.echo(f"wrote {f}")
+
+
+_BENCH = api.defaults(api.bench)
+
+
+@main.command()
+@click.option("--exercise", type=EXERCISE, multiple=True, help="Exercise(s); default: both.")
+@click.option(
+    "--n",
+    type=click.IntRange(1, 10000),
+    default=_BENCH["n"],
+    show_default=True,
+    help="Submissions in the batch part.",
+)
+@click.option(
+    "--repeat",
+    type=click.IntRange(1, 1000),
+    default=_BENCH["repeat"],
+    show_default=True,
+    help="Repetitions of the one-submission timings (the median is printed).",
+)
+@click.option("--jobs", type=click.IntRange(1, 256), help="Batch workers (default: the cores).")
+@click.pass_context
+def bench(
+    ctx: click.Context, exercise: tuple[str, ...], n: int, repeat: int, jobs: int | None
+) -> None:
+    """Print per-stage timings, batch throughput, peak memory and the render-time ratio."""
+    from grader.bench import format_result
+
+    try:
+        results = api.bench(
+            exercises=exercise or _BENCH["exercises"], n=n, repeat=repeat, jobs=jobs
+        )
+    except Exception as exc:
+        _fail(ctx, exc)
+        return
+    for r in results:
+        click.echo(format_result(r))
 
 
 def run(argv: list[str] | None = None) -> int:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from grader import checks
 from grader.errors import ConfigError
@@ -46,3 +47,59 @@ def load_case(file: Path, exercise: str) -> Case:
 def load_corpus(folder: Path, exercise: str) -> list[Case]:
     files = sorted(p for p in folder.iterdir() if p.suffix in (".frag", ".fx", ".hlsl"))
     return [load_case(f, exercise) for f in files]
+
+
+@dataclass(frozen=True)
+class Margin:
+    """How far the corpus stays from one check's threshold, as factors (> 1 means on the right
+    side; 2 means twice as far from the threshold as needed)."""
+
+    check: str
+    threshold: float
+    worst_correct: float
+    best_mistake: float | None
+    correct_margin: float
+    mistake_margin: float | None
+
+
+def margin_of(
+    check: str, threshold: float, higher: bool, ok: list[float], bad: list[float]
+) -> Margin:
+    """Distances are measured in the check's own scale: value / threshold for "lower is
+    better", (1 - value) / (1 - threshold) for "higher is better" (IoU, SSIM).
+    An exact measure (threshold 0, e.g. the share of NaN pixels) scores inf when exact."""
+    inf = float("inf")
+    worst = (min(ok) if higher else max(ok)) if ok else (1.0 if higher else 0.0)
+    best = (max(bad) if higher else min(bad)) if bad else None
+    if higher:
+        ok_m = (1 - threshold) / (1 - worst) if worst < 1 else inf
+        bad_m = None if best is None else (1 - best) / (1 - threshold) if threshold < 1 else inf
+    elif threshold == 0:
+        ok_m = inf if worst == 0 else 0.0
+        bad_m = None if best is None else (inf if best > 0 else 0.0)
+    else:
+        ok_m = threshold / worst if worst > 0 else inf
+        bad_m = None if best is None else best / threshold
+    return Margin(check, threshold, worst, best, ok_m, bad_m)
+
+
+def margins(cases: list[Case], reports: dict[Path, dict[str, Any]]) -> list[Margin]:
+    """Per check of the cases' exercise: the worst correct shader and the best must-fail one."""
+    graded = [c for c in cases if c.status == "graded" and reports[c.file]["status"] == "graded"]
+    if not graded:
+        return []
+    exercise = graded[0].exercise
+    out = []
+    for cid in checks.ids(exercise)[1:]:  # compiles: every graded case compiles
+        module = checks.get(cid)
+
+        def value(c: Case, cid: str = cid) -> float:
+            return float(next(x for x in reports[c.file]["checks"] if x["id"] == cid)["value"])
+
+        def threshold(c: Case, cid: str = cid) -> float:
+            return float(next(x for x in reports[c.file]["checks"] if x["id"] == cid)["threshold"])
+
+        ok = [value(c) for c in graded if c.expect_pass]
+        bad = [value(c) for c in graded if cid in c.fails]
+        out.append(margin_of(cid, threshold(graded[0]), module.HIGHER_IS_BETTER, ok, bad))
+    return out

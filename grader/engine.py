@@ -33,6 +33,7 @@ DIAGNOSIS_VARIANTS = {
     "normal-mapping": ("full", "diffuse", "specular"),
     "shadow-mapping": ("full",),
 }
+POSE_SETS = ("all", "half")
 STATUSES = ("graded", "compile_error", "timeout", "invalid_input", "internal_error")
 
 
@@ -64,11 +65,22 @@ class Grader:
     """Grades submissions of one exercise in this process (one GL context, cached references)."""
 
     def __init__(
-        self, *, exercise: str, size: int | None = None, rubric: Path | None = None
+        self,
+        *,
+        exercise: str,
+        size: int | None = None,
+        rubric: Path | None = None,
+        pose_set: str = "all",
     ) -> None:
         self.exercise = exercise
         self.size = size or DEFAULT_SIZE
         self.scene = load_scene(exercise)
+        if pose_set not in POSE_SETS:
+            raise ValueError(f"pose_set must be one of {POSE_SETS}, not {pose_set!r}")
+        self.pose_set = pose_set
+        canonical = self.scene.select("canonical")
+        # "half": every other camera of each light, for calibration (fewer renders, less evidence)
+        self.canonical = canonical if pose_set == "all" else canonical[::2]
         self.rubric: Rubric = load_rubric(exercise, rubric)
         self.mistakes = load_mistakes(exercise)
         self.ctx = gl.shared_context()
@@ -76,7 +88,7 @@ class Grader:
         self.renderer = Renderer(self.ctx, self.scene, size=self.size)
         self._diag: Renderer | None = None
         self._pict: Renderer | None = None
-        self._pict_refs: dict[str, Program] = {}
+        self._pict_refs: dict[str, dict[str, tuple[np.ndarray, bytes]]] = {}
         self._fixed: dict[str, Any] | None = None
         self.cache_key = hashlib.sha256(
             "|".join(
@@ -85,6 +97,7 @@ class Grader:
                     self.scene.digest,
                     self.rubric.digest,
                     str(self.size),
+                    self.pose_set,
                     self.info["renderer"],
                     self.info["version"],
                 ]
@@ -104,7 +117,7 @@ class Grader:
         samplers: dict[str, Any] | None = None,
     ) -> RenderSet:
         out = RenderSet()
-        for pose in self.scene.select("canonical"):
+        for pose in self.canonical:
             for v in variants or tuple(self.scene.variants):
                 out[(v, pose.name)] = r.render(
                     prog,
@@ -163,8 +176,7 @@ class Grader:
                 _save_sets(cache, sets)
             r = self._diag
             cover = {
-                p.name: r.render(r.analysis_program(), p)[..., 3] > 0.5
-                for p in self.scene.select("canonical")
+                p.name: r.render(r.analysis_program(), p)[..., 3] > 0.5 for p in self.canonical
             }
             fixed["diag"] = {"sets": sets, "cover": cover}
         return dict(fixed["diag"])
@@ -201,21 +213,27 @@ class Grader:
         if self._pict is None:
             self._pict = Renderer(self.ctx, self.scene, size=PICTURE_SIZE)
         r = self._pict
-        if reference not in self._pict_refs:
-            self._pict_refs[reference] = self._compile_file(
-                r, reference_files(self.exercise)[reference]
-            )
+        if reference not in self._pict_refs:  # the reference's pictures are the same for everyone
+            prog = self._compile_file(r, reference_files(self.exercise)[reference])
+            self._pict_refs[reference] = {}
+            for pose in self.canonical:
+                img = r.render(prog, pose)
+                self._pict_refs[reference][pose.name] = (
+                    img,
+                    images.to_png_bytes(img, compress_level=1),
+                )
+            r.release_program(prog)
         prog = r.program(prepared.glsl)
         out = []
         try:
-            for pose in self.scene.select("canonical"):
+            for pose in self.canonical:
                 s = r.render(prog, pose, d3d=prepared.d3d, samplers=prepared.sampler_states)
-                ref = r.render(self._pict_refs[reference], pose)
+                ref, ref_png = self._pict_refs[reference][pose.name]
                 diff = metrics.abs_diff(s, ref)
                 out.append(
                     {
                         "pose": pose.name,
-                        "reference": images.to_png_bytes(ref, compress_level=1),
+                        "reference": ref_png,
                         "student": images.to_png_bytes(s, compress_level=1),
                         "difference": images.to_png_bytes(images.heat(diff), compress_level=1),
                         "max_difference": round(float(diff.max()), 4),
@@ -304,12 +322,13 @@ class Grader:
         ev = Evidence(
             self.exercise,
             self.scene,
-            self.scene.select("canonical"),
+            self.canonical,
             self.scene.select("stress"),
             student,
             fixed["refs"],
             fixed["template"],
             fixed["gbuffer"],
+            fixed=fixed.setdefault("derived", {}),
         )
         results = run_checks(ev, self.rubric)
         timings["analysis"] = time.perf_counter() - t
@@ -410,8 +429,6 @@ class Grader:
         ][:3]
 
     def close(self) -> None:
-        for prog in self._pict_refs.values():
-            prog.release()
         for r in (self._diag, self._pict):
             if r is not None:
                 r.release()

@@ -29,6 +29,9 @@ def nonfinite_share(img: np.ndarray) -> float:
     rgb = np.asarray(img)[..., :3]
     if rgb.size == 0:
         return 0.0
+    with np.errstate(invalid="ignore", over="ignore"):
+        if np.isfinite(rgb.sum(dtype=np.float64)):  # one pass; NaN and Inf would propagate
+            return 0.0
     return float((~np.isfinite(rgb)).any(axis=-1).mean())
 
 
@@ -43,7 +46,8 @@ def masked_mean(values: np.ndarray, mask: np.ndarray, *, empty: float = 0.0) -> 
 
 def abs_diff(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Per-pixel mean absolute RGB difference, NaN counted as far away (1 per channel)."""
-    d = np.abs(np.asarray(a, np.float32)[..., :3] - np.asarray(b, np.float32)[..., :3])
+    with np.errstate(invalid="ignore"):  # inf - inf is NaN, counted as far away below
+        d = np.abs(np.asarray(a, np.float32)[..., :3] - np.asarray(b, np.float32)[..., :3])
     return np.asarray(np.nan_to_num(d, nan=1.0, posinf=1.0, neginf=1.0).mean(axis=-1), np.float32)
 
 
@@ -82,8 +86,10 @@ def _gaussian_kernel(sigma: float, truncate: float) -> np.ndarray:
     return k / k.sum()
 
 
-def _filter(img: np.ndarray, k: np.ndarray) -> np.ndarray:
-    """Separable filtering with half-sample symmetric borders (scipy's 'reflect')."""
+def _filter(img: np.ndarray, sigma: float, truncate: float) -> np.ndarray:
+    """Separable Gaussian filtering with half-sample symmetric borders, exactly as
+    scipy.ndimage.gaussian_filter(mode='reflect'): 2 x (2r + 1) shifted multiply-adds."""
+    k = _gaussian_kernel(sigma, truncate).astype(img.dtype)
     r = len(k) // 2
     p = np.pad(img, r, mode="symmetric")
     h, w = img.shape
@@ -104,9 +110,9 @@ def ssim(
     """Mean SSIM of two single-channel images (Wang et al. 2004), as scikit-image computes it
     with ``gaussian_weights=True, sigma=1.5, use_sample_covariance=False``.
 
-    Written out because skimage takes ~130 ms at 512² through generic filters; this matches it to
-    1e-6 (tests/test_metrics.py): to 1e-9 with ``precise`` (float64), to ~1e-6 in float32, which
-    is twice as fast. With ``mask``, the mean is over the masked pixels only.
+    Written out so that grading needs no scipy import (~0.5 s cold): the Gaussian filter is
+    separable shifted sums in numpy. It matches skimage to 1e-6 (tests/test_metrics.py): to
+    ~1e-9 with ``precise`` (float64), to ~1e-7 in float32. With ``mask``, the mean is over the masked pixels only.
 
     References: Z. Wang, A. C. Bovik, H. R. Sheikh, E. P. Simoncelli, "Image quality assessment:
     from error visibility to structural similarity", IEEE TIP 13(4), 2004.
@@ -115,15 +121,18 @@ def ssim(
     y = finite(b).astype(x.dtype)
     if x.shape != y.shape or x.ndim != 2:
         raise ValueError(f"ssim needs two 2-D images of one shape, got {x.shape} and {y.shape}")
-    k = _gaussian_kernel(sigma, truncate).astype(x.dtype)
-    pad = len(k) // 2
+    pad = len(_gaussian_kernel(sigma, truncate)) // 2
     if min(x.shape) <= 2 * pad:
-        raise ValueError(f"images of {x.shape} are too small for an SSIM window of {len(k)}")
+        raise ValueError(f"images of {x.shape} are too small for an SSIM window of {2 * pad + 1}")
     c1, c2 = (0.01 * data_range) ** 2, (0.03 * data_range) ** 2
-    ux, uy = _filter(x, k), _filter(y, k)
-    vx = _filter(x * x, k) - ux * ux
-    vy = _filter(y * y, k) - uy * uy
-    vxy = _filter(x * y, k) - ux * uy
+
+    def f(img: np.ndarray) -> np.ndarray:
+        return _filter(img, sigma, truncate)
+
+    ux, uy = f(x), f(y)
+    vx = f(x * x) - ux * ux
+    vy = f(y * y) - uy * uy
+    vxy = f(x * y) - ux * uy
     s = ((2 * ux * uy + c1) * (2 * vxy + c2)) / ((ux * ux + uy * uy + c1) * (vx + vy + c2))
     inner = (slice(pad, -pad), slice(pad, -pad))
     if mask is None:

@@ -13,7 +13,7 @@ from typing import Any
 import pytest
 
 from grader import api, checks
-from grader.corpus import Case, load_corpus
+from grader.corpus import Case, load_corpus, margins
 from grader.engine import Grader
 from grader.paths import EXERCISES
 
@@ -75,39 +75,15 @@ def test_corpus_verdict(graders: Any, case: Case) -> None:
         assert not report.get("diagnoses"), f"a correct shader got diagnoses {report['diagnoses']}"
 
 
-def _gap(value: float, threshold: float, higher: bool) -> float:
-    """How far a value is from the threshold, as a distance in the measure's scale."""
-    return abs((1 - value) / (1 - threshold)) if higher else abs(value / threshold)
-
-
 @pytest.mark.parametrize("exercise", EXERCISES)
 def test_thresholds_keep_a_margin(graders: Any, exercise: str) -> None:
     """For each check: worst correct value and best must-fail value, both far from the threshold."""
     cases = [c for c in CASES if c.exercise == exercise and c.status == "graded"]
-    problems = []
-    for cid in checks.ids(exercise)[1:]:
-        higher = checks.get(cid).HIGHER_IS_BETTER
-        ok = [grade(graders, c) for c in cases if c.expect_pass]
-        bad = [grade(graders, c) for c in cases if cid in c.fails]
-        ok_vals = [next(x for x in r["checks"] if x["id"] == cid)["value"] for r in ok]
-        bad_vals = [next(x for x in r["checks"] if x["id"] == cid)["value"] for r in bad]
-        threshold = next(x for x in ok[0]["checks"] if x["id"] == cid)["threshold"]
-        worst_ok = min(ok_vals) if higher else max(ok_vals)
-        if not higher and threshold == 0.0:  # an exact measure (e.g. the share of NaN pixels)
-            if worst_ok != 0.0 or (bad_vals and min(bad_vals) == 0.0):
-                problems.append(f"{cid}: exact measure, correct {worst_ok}, mistakes {bad_vals}")
-            continue
-        if higher:
-            ok_margin = (1 - threshold) / max(1 - worst_ok, 1e-9)
-        else:
-            ok_margin = threshold / max(worst_ok, 1e-9)
-        if ok_margin < MARGIN:
-            problems.append(f"{cid}: worst correct {worst_ok:.4g} too close to {threshold}")
-        if bad_vals:
-            best_bad = max(bad_vals) if higher else min(bad_vals)
-            bad_margin = (
-                (max(1 - best_bad, 0) / (1 - threshold)) if higher else best_bad / threshold
-            )
-            if bad_margin < MARGIN:
-                problems.append(f"{cid}: best mistake {best_bad:.4g} too close to {threshold}")
+    reports = {c.file: grade(graders, c) for c in cases}
+    problems = [
+        f"{m.check}: worst correct {m.worst_correct:.4g}, best mistake {m.best_mistake}, "
+        f"threshold {m.threshold} (margins {m.correct_margin:.2f} / {m.mistake_margin})"
+        for m in margins(cases, reports)
+        if m.correct_margin < MARGIN or (m.mistake_margin is not None and m.mistake_margin < MARGIN)
+    ]
     assert not problems, "; ".join(problems)

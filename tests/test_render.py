@@ -219,3 +219,40 @@ def test_scene_errors_name_file_and_key(tmp_path: Path, old: str, new: str, wher
     with pytest.raises(ConfigError) as info:
         load_scene("shadow-mapping", root=root)
     assert "scene.yaml" in str(info.value) and where in str(info.value), str(info.value)
+
+
+@pytest.mark.parametrize("exercise", list(REFS))
+def test_stress_poses_say_why_they_are_extreme(exercise: str) -> None:
+    scene = load_scene(exercise)
+    stress = scene.select("stress")
+    assert len(stress) >= 4, f"{exercise}: only {len(stress)} stress poses"
+    for pose in stress:
+        assert len(pose.why) >= 60, f"{pose.name}: why is {len(pose.why)} characters: {pose.why!r}"
+
+
+@pytest.mark.parametrize("exercise,name", [(ex, n) for ex, ns in REFS.items() for n in ns])
+def test_references_are_artifact_free_on_stress_poses(exercise: str, name: str) -> None:
+    """Graded as a submission, a reference shows no NaN anywhere and no acne on any pose."""
+    from grader.engine import Grader
+
+    g = Grader(exercise=exercise)
+    try:
+        report = g.grade(source=(ROOT / "reference_shaders" / name).read_bytes(), submission=name)
+    finally:
+        g.close()
+    by_id = {c["id"]: c for c in report["checks"]}
+    assert by_id["finite_output"]["value"] == 0.0, by_id["finite_output"]["message"]
+    if exercise == "shadow-mapping":
+        per_pose = by_id["no_acne"]["metrics"]["per_pose"]
+        assert set(per_pose) >= {p.name for p in load_scene(exercise).select("stress")}
+        assert max(per_pose.values()) == 0.0, f"darkened lit points per pose: {per_pose}"
+    r = Renderer(g.ctx, load_scene(exercise), size=SIZE)
+    try:
+        prog = program(r, f"reference_shaders/{name}")
+        for pose in r.scene.select("stress"):
+            img = r.render(prog, pose)[..., :3]
+            assert float(img.min()) >= 0.0 and float(img.max()) <= 2.0, (
+                f"{pose.name}: colours in [{img.min():.3f}, {img.max():.3f}]"
+            )
+    finally:
+        r.release()

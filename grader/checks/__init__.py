@@ -69,12 +69,23 @@ class Evidence:
     template: RenderSet
     gbuffer: dict[str, np.ndarray]  # pose name -> analysis.frag output
     cache: dict[tuple[Any, ...], Any] = field(default_factory=dict)  # shared between checks
+    #: student-independent values (masks, reference shading, ...), kept by the Grader across
+    #: submissions: reference renders do not change between students
+    fixed: dict[tuple[Any, ...], Any] = field(default_factory=dict)
+
+    def once(self, key: tuple[Any, ...], make: Any) -> Any:
+        """``make()`` computed once per Grader for a student-independent ``key``."""
+        if key not in self.fixed:
+            self.fixed[key] = make()
+        return self.fixed[key]
 
     def uniform(self, variant: str, name: str) -> Any:
         return self.scene.variants[variant].get(name, self.scene.uniforms[name])
 
     def covered(self, pose: Pose) -> np.ndarray:
-        return np.asarray(self.gbuffer[pose.name][..., 3] > 0.5)
+        return np.asarray(
+            self.once(("covered", pose.name), lambda: self.gbuffer[pose.name][..., 3] > 0.5)
+        )
 
 
 @dataclass(frozen=True)

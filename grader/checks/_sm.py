@@ -35,27 +35,37 @@ class Masks:
     student_shadow: np.ndarray  # cone & darkening > STUDENT_SHADOW
 
 
+def _reference_masks(ev: Evidence, pose: Pose) -> dict[str, np.ndarray]:
+    g = metrics.finite(ev.gbuffer[pose.name])
+    ref = next(iter(ev.refs.values()))
+    unshadowed = metrics.luminance(ev.template.at("full", pose))
+    direct = unshadowed - metrics.luminance(ref.at("ambient", pose))
+    covered = g[..., 3] > 0.5
+    cone = covered & (g[..., 1] > SPOT_MIN) & (g[..., 2] > NDOTL_MIN) & (direct > DIFFUSE_MIN)
+    return {
+        "cone": cone,
+        "ref_shadow": cone & (g[..., 0] < SHADOWED_BELOW),
+        "ref_lit": cone & (g[..., 0] > LIT_ABOVE),
+        "outside": covered & (g[..., 1] < 0.01),
+        "direct": direct,
+        "unshadowed": unshadowed,
+        "scale": np.maximum(direct, 1e-3),
+    }
+
+
 def masks(ev: Evidence, pose: Pose) -> Masks:
     key = ("masks", pose.name)
     if key not in ev.cache:
-        g = metrics.finite(ev.gbuffer[pose.name])
-        ref = next(iter(ev.refs.values()))
-        unshadowed = metrics.luminance(ev.template.at("full", pose))
-        ambient = metrics.luminance(ref.at("ambient", pose))
-        direct = unshadowed - ambient
-        covered = g[..., 3] > 0.5
-        cone = covered & (g[..., 1] > SPOT_MIN) & (g[..., 2] > NDOTL_MIN) & (direct > DIFFUSE_MIN)
-        darkening = (unshadowed - metrics.luminance(ev.student.at("full", pose))) / np.maximum(
-            direct, 1e-3
-        )
+        f = ev.once(("sm_masks", pose.name), lambda: _reference_masks(ev, pose))
+        darkening = (f["unshadowed"] - metrics.luminance(ev.student.at("full", pose))) / f["scale"]
         ev.cache[key] = Masks(
-            cone=cone,
-            ref_shadow=cone & (g[..., 0] < SHADOWED_BELOW),
-            ref_lit=cone & (g[..., 0] > LIT_ABOVE),
-            outside=covered & (g[..., 1] < 0.01),
-            direct=direct,
+            cone=f["cone"],
+            ref_shadow=f["ref_shadow"],
+            ref_lit=f["ref_lit"],
+            outside=f["outside"],
+            direct=f["direct"],
             darkening=np.asarray(darkening, np.float32),
-            student_shadow=cone & (darkening > STUDENT_SHADOW),
+            student_shadow=f["cone"] & (darkening > STUDENT_SHADOW),
         )
     m: Masks = ev.cache[key]
     return m

@@ -24,7 +24,10 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     scores = [
         metrics.ssim(
             np.clip(metrics.luminance(ev.student.at("full", p)), 0, 1),
-            np.clip(metrics.luminance(ev.refs[best].at("full", p)), 0, 1),
+            ev.once(
+                ("luma", best, p.name),
+                lambda p=p: np.clip(metrics.luminance(ev.refs[best].at("full", p)), 0, 1),
+            ),
         )
         for p in ev.canonical
     ]

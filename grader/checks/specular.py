@@ -32,9 +32,14 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             err = mag = 0.0
             for pose in ev.canonical:
                 lit = _nm.lit_mask(ev, pose)
-                r = metrics.finite(ref.at(variant, pose))[..., :3]
+                r = ref.at(variant, pose)
                 err += metrics.masked_mean(metrics.abs_diff(ev.student.at(variant, pose), r), lit)
-                mag += metrics.masked_mean(np.abs(r).mean(-1), lit)
+                mag += ev.once(
+                    ("spec_mag", name, variant, pose.name),
+                    lambda r=r, lit=lit: metrics.masked_mean(
+                        np.abs(metrics.finite(r)[..., :3]).mean(-1), lit
+                    ),
+                )
             per_variant[variant] = metrics.ratio(err, mag)
         results[name] = per_variant
     best = min(results, key=lambda n: max(results[n].values()))

@@ -48,7 +48,12 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     for name, ref in ev.refs.items():
         err = motion = 0.0
         for poses in groups.values():
-            rc = {p.name: _centroid(ev, ref, p) for p in poses}
+            rc = {
+                p.name: ev.once(
+                    ("centroid", name, p.name), lambda p=p, ref=ref: _centroid(ev, ref, p)
+                )
+                for p in poses
+            }
             for a, b in itertools.combinations(poses, 2):
                 ra, rb = rc[a.name], rc[b.name]
                 if ra is None or rb is None:

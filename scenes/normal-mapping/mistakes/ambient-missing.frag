@@ -1,6 +1,7 @@
 // mistake: ambient-missing
 // title: The ambient term is missing: faces turned away from the light are black
 // hint: Keep the template's ambient term in the sum: "fragColor = vec4(kAmbient * albedo + diffuse + specular, 1.0);".
+// hint_hlsl: Keep the template's ambient term in the sum: "return float4(kAmbient * albedo + diffuse + specular, 1.0);".
 // checks: base_lighting
 #version 330 core
 

@@ -1,6 +1,7 @@
 // mistake: diffuse-without-albedo
 // title: The diffuse light is not multiplied by the surface colour (texture)
 // hint: Diffuse light takes the colour of the surface: "kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor" with albedo = texture(diffuseMap, uv).rgb, as in the template.
+// hint_hlsl: Diffuse light takes the colour of the surface: "kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor" with albedo = tex2D(diffuseMap, uv).rgb (diffuseMap.Sample(s, uv).rgb in Direct3D 10 style), as in the template.
 // checks: base_lighting, image_match
 #version 330 core
 

@@ -1,6 +1,7 @@
 // mistake: green-channel-flipped
 // title: The normal map's green channel is inverted (DirectX convention), so bumps are lit from the wrong side
 // hint: This normal map uses the OpenGL convention: green points along +B (increasing v). Do not negate the y component; use "texture(normalMap, uv).rgb * 2.0 - 1.0" as it is.
+// hint_hlsl: This normal map has green along +B (worldBitangent, the direction of increasing v) for HLSL too: do not negate the y component; use "tex2D(normalMap, uv).rgb * 2.0 - 1.0" as it is.
 // checks: normal_map
 #version 330 core
 

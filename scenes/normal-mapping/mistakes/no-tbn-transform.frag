@@ -1,6 +1,7 @@
 // mistake: no-tbn-transform
 // title: The tangent-space normal is lit with world-space light and view vectors (no TBN transform)
 // hint: The normal map is in tangent space. Either bring it to world space, "n = normalize(mat3(T, B, N) * nTS);" with T, B, N the normalized worldTangent, worldBitangent, worldNormal, or do all the lighting in tangent space with lightDirTS and viewDirTS.
+// hint_hlsl: The normal map is in tangent space. Either bring it to world space, "float3x3 TBN = float3x3(T, B, N); n = normalize(mul(nTS, TBN));" with T, B, N the normalized worldTangent, worldBitangent, worldNormal, or do all the lighting in tangent space with lightDirTS and viewDirTS.
 // checks: normal_map, image_match
 #version 330 core
 

@@ -1,6 +1,7 @@
 // mistake: normal-map-unused
 // title: The normal map is not used: the lighting still uses the interpolated vertex normal
 // hint: Replace the interpolated normal by the one from the normal map in the diffuse and specular terms: "vec3 n = normalize(TBN * (texture(normalMap, uv).rgb * 2.0 - 1.0));".
+// hint_hlsl: Replace the interpolated normal by the one from the normal map in the diffuse and specular terms: "float3 n = normalize(mul(tex2D(normalMap, uv).rgb * 2.0 - 1.0, TBN));" with TBN = float3x3(T, B, N).
 // checks: normal_map, image_match
 #version 330 core
 

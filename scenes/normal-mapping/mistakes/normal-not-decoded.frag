@@ -1,6 +1,7 @@
 // mistake: normal-not-decoded
 // title: The normal map is used without decoding it from [0, 1] to [-1, 1]
 // hint: A texture stores colours in [0, 1]; the normal is c * 2 - 1. Write "vec3 nTS = texture(normalMap, uv).rgb * 2.0 - 1.0;" before transforming it with the TBN matrix.
+// hint_hlsl: A texture stores colours in [0, 1]; the normal is c * 2 - 1. Write "float3 nTS = tex2D(normalMap, uv).rgb * 2.0 - 1.0;" (normalMap.Sample(s, uv) in Direct3D 10 style) before transforming it with the TBN matrix, "mul(nTS, TBN)".
 // checks: normal_map, image_match
 #version 330 core
 

@@ -1,6 +1,7 @@
 // mistake: normalized-before-decoding
 // title: The normal-map colour is normalized before it is decoded, which tilts every normal
 // hint: Decode first, then normalize: "vec3 nTS = normalize(texture(normalMap, uv).rgb * 2.0 - 1.0);", not normalize(c) * 2.0 - 1.0.
+// hint_hlsl: Decode first, then normalize: "float3 nTS = normalize(tex2D(normalMap, uv).rgb * 2.0 - 1.0);", not normalize(c) * 2.0 - 1.0.
 // checks: normal_map
 #version 330 core
 

@@ -1,6 +1,7 @@
 // mistake: reflect-sign
 // title: The reflected light vector points the wrong way (reflect(l, n) instead of reflect(-l, n))
 // hint: GLSL's reflect(I, n) expects the incident direction, pointing towards the surface. With l pointing from the surface to the light, write "vec3 r = reflect(-l, n);" and then "pow(max(dot(r, v), 0.0), shininess)".
+// hint_hlsl: HLSL's reflect(i, n) expects the incident direction, pointing towards the surface. With l pointing from the surface to the light, write "float3 r = reflect(-l, n);" and then "pow(max(dot(r, v), 0.0), shininess)".
 // checks: specular, image_match
 #version 330 core
 

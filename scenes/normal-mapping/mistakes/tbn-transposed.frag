@@ -1,6 +1,7 @@
 // mistake: tbn-transposed
 // title: The normal is multiplied by the transposed TBN matrix (world to tangent) instead of TBN (tangent to world)
 // hint: mat3(T, B, N) takes a tangent-space vector to world space: "n = normalize(mat3(T, B, N) * nTS);". Its transpose goes the other way (use it only to bring l and v into tangent space).
+// hint_hlsl: With the rows T, B, N, "float3x3 TBN = float3x3(T, B, N);" takes a tangent-space vector to world space with the vector first: "n = normalize(mul(nTS, TBN));". mul(TBN, nTS) multiplies by the transpose, world to tangent (use that only to bring l and v into tangent space).
 // checks: normal_map, image_match
 #version 330 core
 

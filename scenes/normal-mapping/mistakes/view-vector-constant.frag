@@ -1,6 +1,7 @@
 // mistake: view-vector-constant
 // title: The view vector is a constant, so the highlight does not move when the camera moves
 // hint: The view vector must point from the surface to the camera: "vec3 v = normalize(eyePos - worldPos);" in world space, or "normalize(viewDirTS)" in tangent space, not a fixed vec3(0, 0, 1).
+// hint_hlsl: The view vector must point from the surface to the camera: "float3 v = normalize(eyePos - worldPos);" in world space, or "normalize(viewDirTS)" in tangent space, not a fixed float3(0, 0, 1).
 // checks: specular_view_dependent
 #version 330 core
 

@@ -1,6 +1,7 @@
 // mistake: lookup-world-xz
 // title: The shadow map is sampled at the world position instead of the light-space position
 // hint: The shadow map was rendered from the light, so look it up with the light's coordinates: "shadowUV = lightClipPos.xy / lightClipPos.w * 0.5 + 0.5;", not worldPos.
+// hint_hlsl: The shadow map was rendered from the light, so look it up with the light's coordinates, Direct3D style (v grows downwards): "shadowUV = float2(0.5, -0.5) * lightClipPos.xy / lightClipPos.w + 0.5;", not worldPos.
 // checks: shadow_placement
 #version 330 core
 

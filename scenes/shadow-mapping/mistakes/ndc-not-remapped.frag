@@ -1,6 +1,7 @@
 // mistake: ndc-not-remapped
 // title: The shadow-map coordinates are left in [-1, 1] instead of being mapped to [0, 1]
 // hint: After the divide by w the coordinates are in [-1, 1]; texture coordinates are in [0, 1]: "shadowUV = lightClipPos.xy / lightClipPos.w * 0.5 + 0.5;".
+// hint_hlsl: After the divide by w the coordinates are in [-1, 1]; texture coordinates are in [0, 1], and in Direct3D v grows downwards: u = x/w * 0.5 + 0.5, v = -y/w * 0.5 + 0.5, e.g. "shadowUV = float2(0.5, -0.5) * lightClipPos.xy / lightClipPos.w + 0.5;".
 // checks: shadow_placement
 #version 330 core
 

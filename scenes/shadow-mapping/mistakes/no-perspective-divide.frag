@@ -1,6 +1,7 @@
 // mistake: no-perspective-divide
 // title: The light-space position is not divided by w before the shadow-map lookup
 // hint: lightClipPos is in clip space: divide by w first, "vec2 shadowUV = lightClipPos.xy / lightClipPos.w * 0.5 + 0.5;" (or use textureProj with a bias matrix).
+// hint_hlsl: lightClipPos is in clip space: divide by w first, u = x/w * 0.5 + 0.5, v = -y/w * 0.5 + 0.5 (Direct3D), e.g. "float2 shadowUV = float2(0.5, -0.5) * lightClipPos.xy / lightClipPos.w + 0.5;" (or tex2Dproj with a texture-adjustment matrix).
 // checks: shadow_placement
 #version 330 core
 

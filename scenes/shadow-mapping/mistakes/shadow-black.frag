@@ -1,6 +1,7 @@
 // mistake: shadow-black
 // title: Points in shadow are black; they should keep the ambient light
 // hint: In shadow only the diffuse term goes away: output "kAmbient * albedo" there, not vec3(0.0).
+// hint_hlsl: In shadow only the diffuse term goes away: return "float4(kAmbient * albedo, 1.0)" there, not float4(0, 0, 0, 1).
 // checks: shadow_ambient_only
 #version 330 core
 

@@ -1,6 +1,7 @@
 // mistake: shadow-half-diffuse
 // title: Points in shadow still get part of the diffuse light
 // hint: The lab asks for ambient light only in shadow: "fragColor = vec4(ambient, 1.0);", not ambient + 0.5 * diffuse.
+// hint_hlsl: The lab asks for ambient light only in shadow: "return float4(ambient, 1.0);", not ambient + 0.5 * diffuse.
 // checks: shadow_ambient_only
 #version 330 core
 

@@ -1,6 +1,7 @@
 // mistake: unchanged-template
 // title: This is the unchanged template: the exercise's task is not done yet
 // hint: Add the shadow test: look up the shadow map at lightClipPos.xy / lightClipPos.w * 0.5 + 0.5 and give points with stored < viewPosLight.z / xMaxDepth - 0.01 the ambient term only.
+// hint_hlsl: Add the shadow test: look up the shadow map at u = x/w * 0.5 + 0.5, v = -y/w * 0.5 + 0.5 of lightClipPos (Direct3D: v grows downwards) and return only the ambient term where stored < viewPosLight.z / xMaxDepth - 0.01.
 // checks: shadows_present, shadow_placement, shadow_ambient_only
 #version 330 core
 

@@ -1,0 +1,72 @@
+// expect: fail
+// fails: shadow_ambient_only
+// note: D3D9 effect, correct Direct3D lookup (-y), but shadowed points are painted black instead of getting the ambient term: the HLSL twin of fail_shadow_black.frag
+
+float  xMaxDepth;
+float3 lightPos;
+float3 lightDir;
+float  spotCosOuter;
+float  spotCosInner;
+float3 lightColor;
+float  kAmbient;
+float  kDiffuse;
+
+texture diffuseTex;
+sampler2D diffuseMap = sampler_state
+{
+    Texture   = <diffuseTex>;
+    MinFilter = Linear;
+    MagFilter = Linear;
+    MipFilter = Linear;
+    AddressU  = Wrap;
+    AddressV  = Wrap;
+};
+
+texture shadowTex;
+sampler2D shadowMap = sampler_state
+{
+    Texture   = <shadowTex>;
+    MinFilter = Point;
+    MagFilter = Point;
+    MipFilter = None;
+    AddressU  = Clamp;
+    AddressV  = Clamp;
+};
+
+struct PS_INPUT
+{
+    float3 worldPos     : TEXCOORD0;
+    float3 worldNormal  : TEXCOORD1;
+    float2 uv           : TEXCOORD2;
+    float4 lightClipPos : TEXCOORD3;
+    float4 viewPosLight : TEXCOORD4;
+};
+
+float4 PS(PS_INPUT input) : COLOR0
+{
+    float3 n = normalize(input.worldNormal);
+    float3 l = normalize(lightPos - input.worldPos);
+    float3 albedo = tex2D(diffuseMap, input.uv).rgb;
+    float spot = smoothstep(spotCosOuter, spotCosInner,
+                            dot(normalize(input.worldPos - lightPos), lightDir));
+
+    float3 ambient = kAmbient * albedo;
+    float3 diffuse = kDiffuse * max(dot(n, l), 0.0) * spot * albedo * lightColor;
+
+    float2 shadowUV;
+    shadowUV.x =  input.lightClipPos.x / input.lightClipPos.w * 0.5 + 0.5;
+    shadowUV.y = -input.lightClipPos.y / input.lightClipPos.w * 0.5 + 0.5;
+    float stored = tex2D(shadowMap, shadowUV).x;
+    if (stored < input.viewPosLight.z / xMaxDepth - 0.01)
+        return float4(0.0, 0.0, 0.0, 1.0);     // shadow
+    else
+        return float4(ambient + diffuse, 1.0);
+}
+
+technique ShadowMapping
+{
+    pass P0
+    {
+        PixelShader = compile ps_3_0 PS();
+    }
+}

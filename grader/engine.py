@@ -116,9 +116,12 @@ class Grader:
         stress: bool = True,
         samplers: dict[str, Any] | None = None,
     ) -> RenderSet:
+        jobs = [(pose, variants or tuple(self.scene.variants)) for pose in self.canonical]
+        if stress:
+            jobs += [(pose, self.scene.stress_variants) for pose in self.scene.select("stress")]
         out = RenderSet()
-        for pose in self.canonical:
-            for v in variants or tuple(self.scene.variants):
+        for pose, names in jobs:
+            for v in names:
                 out[(v, pose.name)] = r.render(
                     prog,
                     pose,
@@ -127,17 +130,6 @@ class Grader:
                     empty_shadow=v in self.scene.empty_shadow,
                     samplers=samplers,
                 )
-        if stress:
-            for pose in self.scene.select("stress"):
-                for v in self.scene.stress_variants:
-                    out[(v, pose.name)] = r.render(
-                        prog,
-                        pose,
-                        overrides=self.scene.variants[v],
-                        d3d=d3d,
-                        empty_shadow=v in self.scene.empty_shadow,
-                        samplers=samplers,
-                    )
         return out
 
     def _compile_file(self, r: Renderer, path: Path) -> Program:

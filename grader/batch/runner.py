@@ -35,6 +35,7 @@ from grader.batch.pool import Job, Outcome, WorkerPool
 from grader.batch.progress import Progress
 from grader.batch.similarity import Cluster, Fingerprint, find_clusters, fingerprint
 from grader.batch.worker import load_object
+from grader.checks import ids as check_ids
 from grader.errors import GraderError
 from grader.paths import EXERCISES, TEMPLATES
 
@@ -45,28 +46,6 @@ CACHE_VERSION = 1
 STATUSES = ("graded", "compile_error", "timeout", "invalid_input", "internal_error")
 FAILED = ("timeout", "invalid_input", "internal_error")
 
-#: SPEC §4 check ids, for a failure report when the core's ``failure_report`` is unavailable.
-_SPEC_CHECKS = {
-    "normal-mapping": (
-        "compiles",
-        "finite_output",
-        "base_lighting",
-        "normal_map",
-        "specular",
-        "specular_view_dependent",
-        "image_match",
-    ),
-    "shadow-mapping": (
-        "compiles",
-        "finite_output",
-        "spotlight",
-        "shadows_present",
-        "shadow_placement",
-        "shadow_ambient_only",
-        "no_acne",
-        "image_match",
-    ),
-}
 
 FailureReport = Callable[..., dict[str, Any]]
 
@@ -186,7 +165,7 @@ def _fallback_failure_report(
         "message": message,
         "checks": [
             {"id": cid, "passed": False, "score": 0, "max_score": 0, "message": message, "hint": ""}
-            for cid in _SPEC_CHECKS.get(exercise, ())
+            for cid in check_ids(exercise)
         ],
     }
 

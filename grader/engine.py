@@ -322,7 +322,7 @@ class Grader:
             fixed["gbuffer"],
             fixed=fixed.setdefault("derived", {}),
         )
-        results = run_checks(ev, self.rubric)
+        results = run_checks(ev, self.rubric, language=sub.language)
         timings["analysis"] = time.perf_counter() - t
         diagnoses: list[dict[str, Any]] = []
         failed = {c["id"] for c in results if not c["passed"]}
@@ -410,7 +410,7 @@ class Grader:
         return [
             {
                 "id": m.id,
-                "title": m.title,
+                "title": (m.title_hlsl or m.title) if sub.language == "hlsl" else m.title,
                 "hint": (m.hint_hlsl or m.hint) if sub.language == "hlsl" else m.hint,
                 "checks": list(m.checks),
                 "distance": round(d, 5),
@@ -468,7 +468,7 @@ def plain(report: dict[str, Any]) -> dict[str, Any]:
     return dict(json.loads(json.dumps(report, default=jsonable, allow_nan=False)))
 
 
-def run_checks(ev: Evidence, rubric: Rubric) -> list[dict[str, Any]]:
+def run_checks(ev: Evidence, rubric: Rubric, *, language: str = "glsl") -> list[dict[str, Any]]:
     out = []
     for cid in checks.ids(ev.exercise):
         module = checks.get(cid)
@@ -488,7 +488,7 @@ def run_checks(ev: Evidence, rubric: Rubric) -> list[dict[str, Any]]:
                 "score": score,
                 "max_score": rule.weight,
                 "message": m.message,
-                "hint": "" if passed else (m.hint or module.HINT),
+                "hint": "" if passed else (m.hint or _hint(module, language)),
                 "value": round(float(value), 6),
                 "threshold": rule.pass_at,
                 "direction": "higher" if module.HIGHER_IS_BETTER else "lower",
@@ -497,6 +497,11 @@ def run_checks(ev: Evidence, rubric: Rubric) -> list[dict[str, Any]]:
             }
         )
     return out
+
+
+def _hint(module: Any, language: str) -> str:
+    hlsl = getattr(module, "HINT_HLSL", "") if language == "hlsl" else ""
+    return str(hlsl or module.HINT)
 
 
 def _total(results: list[dict[str, Any]], rubric: Rubric) -> tuple[float, bool]:

@@ -724,9 +724,46 @@ def _norm_semantic(semantic: str | None) -> str:
     return s if not s or s[-1].isdigit() else s + "0"
 
 
+_CBUFFER = re.compile(r"\b(?:cbuffer|tbuffer)\s+\w+\s*(?::\s*register\s*\([^)]*\))?\s*\{")
+
+
+def _unwrap_cbuffers(text: str) -> str:
+    """``cbuffer X { members };`` -> the members as globals, blanked in place.
+
+    glslang packs an explicit cbuffer by HLSL rules (a float3 right after a float, at offset 4),
+    which SPIRV-Cross cannot write as GLSL 3.30; globals go to $Global, packed like std140. The
+    grader sets every uniform by name anyway, so the block itself carries nothing.
+    """
+    chars = list(text)
+    code = _blank_comments(text)
+    for m in _CBUFFER.finditer(code):
+        depth, i = 1, m.end()
+        while i < len(code) and depth:
+            depth += {"{": 1, "}": -1}.get(code[i], 0)
+            i += 1
+        if depth:
+            break  # unbalanced: leave it to glslang's own error message
+        for j in range(m.start(), m.end()):
+            chars[j] = " " if chars[j] != "\n" else "\n"
+        chars[i - 1] = " "
+        k = i
+        while k < len(code) and code[k] in " \t":
+            k += 1
+        if k < len(code) and code[k] == ";":
+            chars[k] = " "
+    return "".join(chars)
+
+
+def _blank_comments(text: str) -> str:
+    """The text with comments replaced by spaces (same length, newlines kept)."""
+    return re.sub(
+        r"//[^\n]*|/\*.*?\*/", lambda m: re.sub(r"[^\n]", " ", m.group(0)), text, flags=re.S
+    )
+
+
 def _preprocess(text: str) -> _Pre:
     """What glslang does not take from effect files, blanked in place (lines and columns kept)."""
-    return _Scanner(text).run()
+    return _Scanner(_unwrap_cbuffers(text)).run()
 
 
 # --------------------------------------------------------------------------- sampler states

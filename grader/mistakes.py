@@ -15,7 +15,7 @@ from grader import checks, paths
 from grader.errors import ConfigError
 
 FIELDS = ("mistake", "title", "hint", "checks")
-OPTIONAL = ("hint_hlsl", "language")
+OPTIONAL = ("hint_hlsl", "title_hlsl", "language")
 _HEADER = re.compile(r"^\s*//\s*([a-z_]+)\s*:\s*(.*?)\s*$")
 
 
@@ -28,6 +28,7 @@ class Mistake:
     source: str
     file: Path
     hint_hlsl: str = ""
+    title_hlsl: str = ""
     language: str = ""  # "" = both; "glsl" / "hlsl": only diagnosed for that language
 
 
@@ -77,6 +78,7 @@ def load_mistakes(exercise: str, folder: Path | None = None) -> tuple[Mistake, .
                 text,
                 f,
                 h.get("hint_hlsl", ""),
+                h.get("title_hlsl", ""),
                 h.get("language", ""),
             )
         )

@@ -23,6 +23,10 @@ HINT = (
     "Keep the template's ambient and diffuse terms: kAmbient * albedo + "
     "kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor, with albedo = texture(diffuseMap, uv).rgb."
 )
+HINT_HLSL = (
+    "Keep the template's ambient and diffuse terms: kAmbient * albedo + kDiffuse * "
+    "saturate(dot(n, l)) * albedo * lightColor, with albedo = tex2D(diffuseMap, uv).rgb."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:

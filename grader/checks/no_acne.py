@@ -18,6 +18,10 @@ HINT = (
     "Compare with a small bias in units of xMaxDepth, as the lab does: lit when "
     "stored >= viewPosLight.z / xMaxDepth - 0.01; compare depths in the same units."
 )
+HINT_HLSL = (
+    "Compare with a small bias in units of xMaxDepth, as the handout does: lit when "
+    "stored >= viewPosLight.z / xMaxDepth - 0.01; compare depths in the same units."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:

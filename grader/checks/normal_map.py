@@ -21,6 +21,11 @@ HINT = (
     "space with mat3(T, B, N) (or light in tangent space with lightDirTS); use it for diffuse "
     "and specular."
 )
+HINT_HLSL = (
+    "Decode the normal with n = tex2D(normalMap, uv).rgb * 2 - 1 and bring it to world space "
+    "with mul(n, float3x3(T, B, N)) (or light in tangent space with lightDirTS); use it for "
+    "diffuse and specular."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:

@@ -17,6 +17,10 @@ HINT = (
     "In shadow, output the ambient term alone: fragColor = vec4(kAmbient * albedo, 1.0); "
     "not black, not a fraction of the diffuse light."
 )
+HINT_HLSL = (
+    "In shadow, return the ambient term alone: return float4(kAmbient * albedo, 1); "
+    "not black, not a fraction of the diffuse light."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:

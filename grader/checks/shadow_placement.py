@@ -18,6 +18,11 @@ HINT = (
     "Look the shadow map up at the light-space position: divide by w first, then map [-1, 1] "
     "to [0, 1]: st = lightClipPos.xy / lightClipPos.w * 0.5 + 0.5 (OpenGL: no flip of y)."
 )
+HINT_HLSL = (
+    "Look the shadow map up at the light-space position: divide by w first, then map to "
+    "[0, 1] the Direct3D way, v growing downwards: u = x / w * 0.5 + 0.5, v = -y / w * 0.5 + 0.5 "
+    "(the handout's lookup)."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:

@@ -19,6 +19,10 @@ HINT = (
     "Read the stored depth with texture(shadowMap, st).x at st = lightClipPos.xy / "
     "lightClipPos.w * 0.5 + 0.5 and compare it with viewPosLight.z / xMaxDepth - 0.01."
 )
+HINT_HLSL = (
+    "Read the stored depth with tex2D(shadowMap, st).x at st = float2(x / w * 0.5 + 0.5, "
+    "-y / w * 0.5 + 0.5) of lightClipPos, and compare it with viewPosLight.z / xMaxDepth - 0.01."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:

@@ -21,6 +21,11 @@ HINT = (
     "(Blinn-Phong), or kSpecular * pow(max(dot(reflect(-l, n), v), 0.0), shininess) * lightColor "
     "(Phong); use the uniforms, not constants."
 )
+HINT_HLSL = (
+    "Add kSpecular * pow(saturate(dot(n, h)), shininess) * lightColor with h = normalize(l + v) "
+    "(Blinn-Phong), or kSpecular * pow(saturate(dot(reflect(-l, n), v)), shininess) * lightColor "
+    "(Phong); use the globals, not constants."
+)
 VARIANTS = ("specular", "specular2")
 
 

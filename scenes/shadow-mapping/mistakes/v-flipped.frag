@@ -1,5 +1,6 @@
 // mistake: v-flipped
 // title: The shadow-map v coordinate is flipped (the Direct3D -y lookup used in GLSL), so shadows are mirrored
+// title_hlsl: The shadow-map v coordinate is flipped (the OpenGL +y lookup used in HLSL), so shadows are mirrored
 // hint: The handout's v = -y/w * 0.5 + 0.5 is for Direct3D, where v grows downwards. In OpenGL v grows upwards: "shadowUV = lightClipPos.xy / lightClipPos.w * 0.5 + 0.5;" with +y.
 // hint_hlsl: In HLSL (Direct3D) texture v grows downwards, so the handout's lookup is the right one: u = x/w * 0.5 + 0.5, v = -y/w * 0.5 + 0.5, e.g. "shadowUV = float2(0.5, -0.5) * lightClipPos.xy / lightClipPos.w + 0.5;". The +y lookup "lightClipPos.xy / lightClipPos.w * 0.5 + 0.5" is OpenGL's.
 // checks: shadow_placement

@@ -192,7 +192,30 @@ def to_markdown(results: list[Setting], *, default_size: int, command: str) -> s
                 f"- {s.exercise} {s.size}/{s.pose_set}: "
                 + "; ".join(s.false_pass + s.false_fail + s.wrong_check)
             )
-    lines += ["", "## Per-check margins at the default", ""]
+    lines += [
+        "",
+        "## Smallest margin per check and setting",
+        "",
+        "min(correct, mistake) margin of each check; a check whose margin shrinks as the size",
+        "drops is where resolution starts to matter.",
+        "",
+    ]
+    for ex in dict.fromkeys(s.exercise for s in results):
+        rows = [s for s in results if s.exercise == ex]
+        ids = [m.check for m in rows[0].margins]
+        lines.append(f"| {ex} | " + " | ".join(ids) + " |")
+        lines.append("|---|" + "---|" * len(ids))
+        for st in rows:
+            cells = []
+            for mg in st.margins:
+                v = min(
+                    mg.correct_margin,
+                    mg.mistake_margin if mg.mistake_margin is not None else float("inf"),
+                )
+                cells.append("inf" if v == float("inf") else f"{v:.2f}")
+            lines.append(f"| {st.size}/{st.pose_set} | " + " | ".join(cells) + " |")
+        lines.append("")
+    lines += ["## Per-check margins at the default", ""]
     lines.append(
         "| exercise | check | threshold | worst correct | best mistake | margin correct | margin mistake |"
     )

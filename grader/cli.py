@@ -318,7 +318,7 @@ def calibrate(
         _fail(ctx, api.UsageError(f"--sizes must be whole numbers separated by commas: {sizes!r}"))
         return
     command = "shader-grader calibrate" + "".join(f" --exercise {e}" for e in exercise)
-    command += f" --sizes {sizes} --pose-sets {pose_sets}"
+    command += f" --sizes {sizes} --pose-sets {pose_sets} --out {out}"
 
     def progress(st: Any) -> None:
         click.echo(

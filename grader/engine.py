@@ -26,7 +26,7 @@ from grader.shaders import CompileFailure, Message, compile_hint, parse_driver_l
 from grader.submission import Submission, SubmissionError, load
 
 SCHEMA_VERSION = 1
-DEFAULT_SIZE = 128
+DEFAULT_SIZE = 96
 DIAGNOSIS_SIZE = 64
 PICTURE_SIZE = 256
 DIAGNOSIS_VARIANTS = {

@@ -48,12 +48,29 @@ def _fail(ctx: click.Context, exc: BaseException) -> None:
     ctx.exit(int(status))
 
 
+def _file_argument(fn: Any) -> Any:
+    """FILE and --exercise, shared by the commands that take one shader."""
+    fn = click.option(
+        "--exercise", type=EXERCISE, help="Exercise id; guessed from the file when omitted."
+    )(fn)
+    return click.argument("file", type=click.Path(path_type=Path))(fn)
+
+
+def _language_options(fn: Any) -> Any:
+    """--language and --entry (HLSL), shared by the commands that take one shader."""
+    fn = click.option(
+        "--entry", help="HLSL entry point (default: from the technique, else main/PS)."
+    )(fn)
+    return click.option(
+        "--language", type=click.Choice(["glsl", "hlsl"]), help="Override detection."
+    )(fn)
+
+
 _RENDER = api.defaults(api.render)
 
 
 @main.command()
-@click.argument("file", type=click.Path(path_type=Path))
-@click.option("--exercise", type=EXERCISE, help="Exercise id; guessed from the file when omitted.")
+@_file_argument
 @click.option(
     "--out",
     type=click.Path(path_type=Path, file_okay=False),
@@ -74,8 +91,7 @@ _RENDER = api.defaults(api.render)
     show_default=True,
     help="Which pose set to render.",
 )
-@click.option("--language", type=click.Choice(["glsl", "hlsl"]), help="Override detection.")
-@click.option("--entry", help="HLSL entry point (default: from the technique, else main/PS).")
+@_language_options
 @click.pass_context
 def render(
     ctx: click.Context,
@@ -113,8 +129,7 @@ _CHECK = api.defaults(api.check)
 
 
 @main.command()
-@click.argument("file", type=click.Path(path_type=Path))
-@click.option("--exercise", type=EXERCISE, help="Exercise id; guessed from the file when omitted.")
+@_file_argument
 @click.option(
     "--format",
     "fmt",
@@ -146,8 +161,7 @@ _CHECK = api.defaults(api.check)
     show_default=True,
     help="Seconds before a submission counts as too slow.",
 )
-@click.option("--language", type=click.Choice(["glsl", "hlsl"]), help="Override detection.")
-@click.option("--entry", help="HLSL entry point (default: from the technique, else main/PS).")
+@_language_options
 @click.pass_context
 def check(
     ctx: click.Context,

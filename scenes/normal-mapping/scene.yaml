@@ -79,8 +79,9 @@ poses:
       camera: [3.2, 2.3, 3.6]
       light: [-3.2, -2.3, -3.6]
       why: >-
-        l = -v exactly: the half vector v + l is zero, so normalize(v + l) is 0/0 = NaN unless the
-        code guards it.
+        Light and eye on opposite sides of the cube: where the line between them crosses the
+        visible faces, l = -v and the half vector v + l is zero, so normalize(v + l) is 0/0 = NaN
+        there unless the code guards it; elsewhere the light is behind every visible face.
     - name: shininess-2
       camera: [3.2, 2.3, 3.6]
       light: [3.0, 3.5, 4.0]

@@ -370,20 +370,28 @@ class Grader:
         finally:
             self._diag.release_program(prog)
         keys = list(student)
-        if "stack" not in diag:  # every set's renders as one array, in the student's key order
+        if (
+            "stack" not in diag
+        ):  # every set's covered pixels as one array, in the student's key order
             names = list(diag["sets"])
+            cover = np.stack([diag["cover"][k[1]] for k in keys])  # (renders, h, w)
             stack = np.stack([np.stack([diag["sets"][n][k] for k in keys]) for n in names])
-            weights = np.stack([diag["cover"][k[1]] for k in keys]).astype(np.float32)
-            weights /= np.maximum(weights.sum(axis=(1, 2), keepdims=True), 1.0)
-            diag.update(names=names, stack=stack.astype(np.float32), weights=weights)
+            # weight of each covered pixel: 1 / (its render's covered pixels x renders x channels)
+            per_render = np.maximum(cover.sum(axis=(1, 2)), 1) * len(keys) * 3
+            weights = (np.ones(cover.shape, np.float32) / per_render[:, None, None])[cover]
+            diag.update(
+                names=names,
+                cover_all=cover,
+                weights=weights,
+                stack=stack.astype(np.float32)[:, cover],
+            )
             self.fixed()["diag"] = diag
-        mine = np.stack([metrics.finite(student[k])[..., :3] for k in keys])
-        # mean absolute difference per render over the covered pixels, then over the renders
-        diff = np.abs(diag["stack"] - mine[None]).mean(axis=-1)
+        mine = np.stack([metrics.finite(student[k])[..., :3] for k in keys])[diag["cover_all"]]
+        # mean absolute difference over each render's covered pixels, then over the renders
         dist = dict(
             zip(
                 diag["names"],
-                (diff * diag["weights"][None]).sum(axis=(2, 3)).mean(axis=1),
+                np.abs(diag["stack"] - mine[None]).sum(axis=-1) @ diag["weights"],
                 strict=True,
             )
         )

@@ -37,27 +37,36 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     )
     amb_e, amb_m, lin_e, lin_m, col_e, col_n = 0.0, 0.0, 0.0, 0.0, 0.0, 0
     ref = next(iter(ev.refs.values()))
+    light = np.array(ev.uniform("diffuse", "lightColor"), np.float32)
     for pose in ev.canonical:
-        cov = ev.covered(pose)
-        s_amb = metrics.finite(ev.student.at("ambient", pose))[..., :3]
-        r_amb = metrics.finite(ref.at("ambient", pose))[..., :3]
-        amb_e += metrics.masked_mean(np.abs(s_amb - r_amb).mean(-1), cov)
-        amb_m += metrics.masked_mean(r_amb.mean(-1), cov)
-        s_dif = metrics.finite(ev.student.at("diffuse", pose))[..., :3] - s_amb
-        s_scaled = metrics.finite(ev.student.at("scaled", pose))[..., :3]
+        cov = ev.covered(pose)  # all measures on the cube's pixels only, as (n, 3) arrays
+
+        def px(img: np.ndarray, cov: np.ndarray = cov) -> np.ndarray:
+            return np.asarray(metrics.finite(img)[..., :3][cov])
+
+        s_amb = px(ev.student.at("ambient", pose))
+        r_amb = ev.once(
+            ("cube_px", "ambient", pose.name), lambda pose=pose: px(ref.at("ambient", pose))
+        )
+        amb_e += float(np.abs(s_amb - r_amb).mean()) if len(s_amb) else 0.0
+        amb_m += float(r_amb.mean()) if len(r_amb) else 0.0
+        s_dif = px(ev.student.at("diffuse", pose)) - s_amb
+        s_scaled = px(ev.student.at("scaled", pose))
         predicted = s_amb * (ka2 / ka) + s_dif * (kd2 / kd) * tint
-        lin_e += metrics.masked_mean(np.abs(s_scaled - predicted).mean(-1), cov)
-        lin_m += metrics.masked_mean(np.abs(s_scaled).mean(-1), cov)
-        a = _nm.albedo(ev, pose) * np.array(ev.uniform("diffuse", "lightColor"), np.float32)
-        strong = cov & (np.linalg.norm(s_dif, axis=-1) > 0.03)
+        lin_e += float(np.abs(s_scaled - predicted).mean()) if len(s_scaled) else 0.0
+        lin_m += float(np.abs(s_scaled).mean()) if len(s_scaled) else 0.0
+        a = ev.once(
+            ("cube_px", "albedo_light", pose.name),
+            lambda pose=pose, cov=cov: _nm.albedo(ev, pose)[cov] * light,
+        )
+        norm = np.linalg.norm(s_dif, axis=-1)
+        strong = norm > 0.03
         if strong.any():
             d, av = s_dif[strong], a[strong]
             proj = (d * av).sum(-1, keepdims=True) / np.maximum(
                 (av * av).sum(-1, keepdims=True), 1e-6
             )
-            col_e += float(
-                (np.linalg.norm(d - proj * av, axis=-1) / np.linalg.norm(d, axis=-1)).sum()
-            )
+            col_e += float((np.linalg.norm(d - proj * av, axis=-1) / norm[strong]).sum())
             col_n += int(strong.sum())
     amb = metrics.ratio(amb_e, amb_m, empty=1e6)
     lin = metrics.ratio(lin_e, lin_m)

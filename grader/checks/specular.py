@@ -30,23 +30,28 @@ VARIANTS = ("specular", "specular2")
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
-    results: dict[str, dict[str, float]] = {}
-    for name, ref in ev.refs.items():
-        per_variant = {}
-        for variant in VARIANTS:
-            err = mag = 0.0
-            for pose in ev.canonical:
-                lit = _nm.lit_mask(ev, pose)
-                r = ref.at(variant, pose)
-                err += metrics.masked_mean(metrics.abs_diff(ev.student.at(variant, pose), r), lit)
-                mag += ev.once(
-                    ("spec_mag", name, variant, pose.name),
-                    lambda r=r, lit=lit: metrics.masked_mean(
-                        np.abs(metrics.finite(r)[..., :3]).mean(-1), lit
-                    ),
+    results: dict[str, dict[str, float]] = {name: {} for name in ev.refs}
+    for variant in VARIANTS:
+        err = dict.fromkeys(ev.refs, 0.0)
+        mag = dict.fromkeys(ev.refs, 0.0)
+        for pose in ev.canonical:
+            lit = _nm.lit_mask(ev, pose)
+            if not lit.any():
+                continue
+            mine = ev.student.at(variant, pose)[..., :3][lit]
+            for name, ref in ev.refs.items():
+                r = ev.once(
+                    ("lit_px", name, variant, pose.name),
+                    lambda ref=ref, lit=lit, pose=pose, variant=variant: metrics.finite(
+                        ref.at(variant, pose)
+                    )[..., :3][lit],
                 )
-            per_variant[variant] = metrics.ratio(err, mag)
-        results[name] = per_variant
+                with np.errstate(invalid="ignore"):  # as metrics.abs_diff: NaN/Inf count 1
+                    d = np.nan_to_num(np.abs(mine - r), nan=1.0, posinf=1.0)
+                err[name] += float(d.mean(axis=-1).mean())
+                mag[name] += float(np.abs(r).mean())
+        for name in ev.refs:
+            results[name][variant] = metrics.ratio(err[name], mag[name])
     best = min(results, key=lambda n: max(results[n].values()))
     value = max(results[best].values())
     d, s = results[best]["specular"], results[best]["specular2"]

@@ -245,8 +245,7 @@ def plot_png(results: list[Setting], *, default_size: int) -> bytes:
     ymax = max([3.0] + [min(s.smallest_margin[1], 50.0) for s in results]) * 1.1
     d.rectangle([pad, 20, w - 20, h - pad], outline="black")
     d.text((w // 2 - 120, h - 30), "time per submission (ms, warm)", fill="black")
-    d.text((8, 24), "smallest margin", fill="black")
-    d.text((8, 38), "(x: wrong verdicts)", fill="black")
+    d.text((pad + 6, 24), "smallest margin (x: wrong verdicts)", fill="black")
 
     def at(x: float, y: float) -> tuple[float, float]:
         return pad + x / xmax * (w - 20 - pad), h - pad - y / ymax * (h - pad - 20)
@@ -275,10 +274,11 @@ def plot_png(results: list[Setting], *, default_size: int) -> bytes:
         if s.size == default_size and s.pose_set == "all":
             d.ellipse([x - 10, y - 10, x + 10, y + 10], outline="black", width=2)
         d.text((x + 7, y - 7), f"{s.size}{'' if s.pose_set == 'all' else '/half'}", fill=c)
+    lx = w - 290  # legend in the top right corner, clear of the axis labels
     for i, (name, c) in enumerate(colors.items()):
-        d.ellipse([pad + 10, 30 + 16 * i, pad + 20, 40 + 16 * i], fill=c)
-        d.text((pad + 26, 28 + 16 * i), name, fill="black")
-    d.text((pad + 10, 30 + 32), "ring: default; small dot: half the poses", fill="black")
+        d.ellipse([lx, 30 + 16 * i, lx + 10, 40 + 16 * i], fill=c)
+        d.text((lx + 16, 28 + 16 * i), name, fill="black")
+    d.text((lx, 30 + 32), "ring: default; small dot: half the poses", fill="black")
     buf = io.BytesIO()
     img.save(buf, format="PNG")
     return buf.getvalue()

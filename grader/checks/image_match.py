@@ -16,7 +16,7 @@ EXERCISES = ("normal-mapping", "shadow-mapping")
 HIGHER_IS_BETTER = True
 PARAMS: dict[str, float] = {}
 TITLE = "Whole image matches the reference"
-HINT = "Compare your renders with the reference in the HTML report: the heat map shows where they differ."
+HINT = "Run with --html report.html and compare your renders with the reference there: the heat map shows where they differ."
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:

@@ -171,9 +171,16 @@ class Renderer:
                 member.write(value.T.astype("f4").tobytes())
             else:
                 member.value = value
-        except Exception as exc:
+        except Exception:
+            if isinstance(value, np.ndarray):
+                kind = f"mat{value.shape[0]}"
+            elif isinstance(value, tuple):
+                kind = f"vec{len(value)}"
+            else:
+                kind = "sampler2D" if name in TEXTURE_UNITS else "float"
             raise ShaderBuildError(
-                f"uniform '{name}' has a type the grader does not provide ({exc})",
+                f"uniform '{name}' is declared with another type than the grader's {kind} "
+                f"(SPEC §2: uniform {kind} {name};)",
                 stage="interface",
             ) from None
 

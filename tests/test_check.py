@@ -204,12 +204,18 @@ def test_bom_crlf_and_windows_1250_are_graded(tmp_path: Path) -> None:
 
 
 def test_unused_uniforms_and_other_output_names_are_fine(tmp_path: Path) -> None:
+    # the tangent-space Phong reference declares neither lightPos, eyePos nor the world inputs
+    src = (REFS / "normal_mapping_phong.frag").read_text().replace("fragColor", "outColour")
+    assert "eyePos" not in src and "worldPos" not in src
+    report = graded(tmp_path, "nm.frag", src, exercise="normal-mapping")
+    assert report["status"] == "graded" and report["passed"], [c["message"] for c in report["checks"]]
+
+
+def test_ignoring_light_color_fails_the_spotlight_check(tmp_path: Path) -> None:
     src = GOOD_SM.replace("uniform vec3 lightColor;\n", "").replace("* lightColor", "* vec3(1.0)")
-    src = src.replace("fragColor", "outColour")
     report = graded(tmp_path, "s.frag", src, exercise="shadow-mapping")
-    assert report["status"] == "graded" and report["passed"], [
-        c["message"] for c in report["checks"]
-    ]
+    spot = next(c for c in report["checks"] if c["id"] == "spotlight")
+    assert not spot["passed"] and "lightColor" in spot["hint"], spot
 
 
 def test_html_report_is_written(tmp_path: Path) -> None:

@@ -22,6 +22,20 @@ SPOT_MIN = 0.5
 NDOTL_MIN = 0.15
 DIFFUSE_MIN = 0.05
 STUDENT_SHADOW = 0.5  # share of the direct light a pixel lost to count as shadowed
+EDGE_PX = 2  # soft shadow edges (PCF) may reach this far into lit surfaces
+
+
+def dilate(mask: np.ndarray, steps: int) -> np.ndarray:
+    """Grow a mask by ``steps`` pixels (4-neighbourhood), without wrapping at the borders."""
+    m = np.asarray(mask, bool).copy()
+    for _ in range(steps):
+        grown = m.copy()
+        grown[1:] |= m[:-1]
+        grown[:-1] |= m[1:]
+        grown[:, 1:] |= m[:, :-1]
+        grown[:, :-1] |= m[:, 1:]
+        m = grown
+    return m
 
 
 @dataclass(frozen=True)
@@ -29,6 +43,8 @@ class Masks:
     cone: np.ndarray  # covered, well inside the cone, facing the light: shadows are visible
     ref_shadow: np.ndarray  # cone & shadowed for every accepted bias
     ref_lit: np.ndarray  # cone & lit for every accepted bias (and none)
+    lit_inner: np.ndarray  # ref_lit more than EDGE_PX pixels from any shadow (soft edges, PCF)
+    shadow_inner: np.ndarray  # ref_shadow more than EDGE_PX pixels from any lit point
     outside: np.ndarray  # covered & outside the cone: ambient only
     direct: np.ndarray  # luminance of the direct light (unshadowed minus ambient), reference
     darkening: np.ndarray  # share of the direct light the student's pixel lost (1 = ambient only)
@@ -42,10 +58,14 @@ def _reference_masks(ev: Evidence, pose: Pose) -> dict[str, np.ndarray]:
     direct = unshadowed - metrics.luminance(ref.at("ambient", pose))
     covered = g[..., 3] > 0.5
     cone = covered & (g[..., 1] > SPOT_MIN) & (g[..., 2] > NDOTL_MIN) & (direct > DIFFUSE_MIN)
+    ref_lit = cone & (g[..., 0] > LIT_ABOVE)
+    not_lit = covered & (g[..., 0] <= LIT_ABOVE)
     return {
         "cone": cone,
         "ref_shadow": cone & (g[..., 0] < SHADOWED_BELOW),
-        "ref_lit": cone & (g[..., 0] > LIT_ABOVE),
+        "ref_lit": ref_lit,
+        "lit_inner": ref_lit & ~dilate(not_lit, EDGE_PX),
+        "shadow_inner": cone & (g[..., 0] < SHADOWED_BELOW) & ~dilate(covered & ~not_lit, EDGE_PX),
         "outside": covered & (g[..., 1] < 0.01),
         "direct": direct,
         "unshadowed": unshadowed,
@@ -62,6 +82,8 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
             cone=f["cone"],
             ref_shadow=f["ref_shadow"],
             ref_lit=f["ref_lit"],
+            lit_inner=f["lit_inner"],
+            shadow_inner=f["shadow_inner"],
             outside=f["outside"],
             direct=f["direct"],
             darkening=np.asarray(darkening, np.float32),

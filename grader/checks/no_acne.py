@@ -2,7 +2,7 @@
 
 Share of the points that the reference lights for every accepted bias (and with none) that the
 student darkens noticeably, worst over all poses, stress poses included (grazing light is where
-acne shows).
+acne shows). Points within EDGE_PX pixels of a shadow are left out: soft edges (PCF) are not acne.
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     shares = {}
     for pose in ev.canonical + ev.stress:
         m = _sm.masks(ev, pose)
-        shares[pose.name] = metrics.masked_mean(m.darkening > params["darkening"], m.ref_lit)
+        shares[pose.name] = metrics.masked_mean(m.darkening > params["darkening"], m.lit_inner)
     worst = max(shares, key=lambda n: shares[n])
     value = shares[worst]
     return Measure(

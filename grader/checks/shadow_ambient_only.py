@@ -1,7 +1,8 @@
 """shadow_ambient_only: shadowed points get exactly the ambient term.
 
-Inside the reference's shadow, where the student shadows too, the student's colour is compared
-with its own ambient-only render (kDiffuse = 0), relative to the direct light's size.
+Inside the reference's shadow (more than EDGE_PX pixels from its edge, where soft shadows blend),
+where the student shadows too, the student's colour is compared with its own ambient term
+(kDiffuse = 0, nothing shadowed), relative to the direct light's size.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     pixels = 0
     for pose in ev.canonical:
         m = _sm.masks(ev, pose)
-        both = m.ref_shadow & m.student_shadow
+        both = m.shadow_inner & m.student_shadow
         pixels += int(both.sum())
         diff = metrics.abs_diff(ev.student.at("full", pose), ev.student.at("ambient", pose))
         err += metrics.masked_mean(diff, both)

@@ -2,7 +2,8 @@
 
 The specular-only renders (kAmbient = kDiffuse = 0) at the default and at another kSpecular and
 shininess are compared with each reference model's, on the pixels the reference lights directly
-(where n.l <= 0 both gated and ungated forms are accepted). The best model counts.
+and on the pixels facing away from it, where both the gated (0) and the ungated form are
+accepted, per pixel whichever is closer. The best model counts.
 """
 
 from __future__ import annotations
@@ -34,8 +35,18 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     for variant in VARIANTS:
         err = dict.fromkeys(ev.refs, 0.0)
         mag = dict.fromkeys(ev.refs, 0.0)
+        unlit_err = dict.fromkeys(ev.refs, 0.0)
         for pose in ev.canonical:
             lit = _nm.lit_mask(ev, pose)
+            unlit = ev.covered(pose) & ~lit
+            if unlit.any():  # facing away from the light: zero (gated) or the ungated term
+                theirs = ev.student.at(variant, pose)[..., :3][unlit]
+                for name, ref in ev.refs.items():
+                    with np.errstate(invalid="ignore"):
+                        r = metrics.finite(ref.at(variant, pose))[..., :3][unlit]
+                        d = np.minimum(np.abs(theirs - r), np.abs(theirs))
+                        d = np.nan_to_num(d, nan=1.0, posinf=1.0)
+                    unlit_err[name] += float(d.mean())
             if not lit.any():
                 continue
             mine = ev.student.at(variant, pose)[..., :3][lit]
@@ -52,13 +63,20 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
                 mag[name] += float(np.abs(r).mean())
         for name in ev.refs:
             results[name][variant] = metrics.ratio(err[name], mag[name])
+            results[name][f"{variant}_unlit"] = metrics.ratio(unlit_err[name], mag[name])
     best = min(results, key=lambda n: max(results[n].values()))
     value = max(results[best].values())
     d, s = results[best]["specular"], results[best]["specular2"]
+    unlit = max(results[best]["specular_unlit"], results[best]["specular2_unlit"])
     if value <= params["pass"]:
         msg = f"specular term matches the {best} reference (relative error {value:.3f})"
     elif d >= 0.9 and all(max(v.values()) >= 0.9 for v in results.values()):
         msg = f"no specular highlight found (relative error {value:.2f}; 1 is no highlight)"
+    elif unlit > params["pass"] and unlit >= max(d, s):
+        msg = (
+            f"a highlight appears where the surface faces away from the light (relative error "
+            f"{unlit:.2f}); there the term must be 0, or Phong/Blinn-Phong without the n.l test"
+        )
     elif d <= params["pass"] < s:
         msg = (
             f"the highlight matches at the default kSpecular/shininess but not at others "

@@ -29,7 +29,7 @@ variants:
   ambient: {kDiffuse: 0.0, kSpecular: 0.0}
   specular: {kAmbient: 0.0, kDiffuse: 0.0}
   scaled: {kAmbient: 0.3, kDiffuse: 0.45, kSpecular: 0.0, lightColor: [1.0, 0.75, 0.5]}
-  specular2: {kAmbient: 0.0, kDiffuse: 0.0, kSpecular: 0.35, shininess: 48.0}
+  specular2: {kAmbient: 0.0, kDiffuse: 0.0, kSpecular: 0.35, shininess: 48.0, lightColor: [0.35, 0.75, 1.0]}
 stress_variants: [full, specular]
 
 camera: {fov: 38.0, near: 0.1, far: 50.0, target: [0.0, 0.0, 0.0]}

@@ -36,6 +36,7 @@ uniforms:
 variants:
   full: {}
   ambient: {kDiffuse: 0.0, shadow_map: empty}
+  scaled: {kAmbient: 0.35, kDiffuse: 0.6, lightColor: [1.0, 0.8, 0.55]}
 stress_variants: [full, ambient]
 
 light:

@@ -208,7 +208,9 @@ def test_unused_uniforms_and_other_output_names_are_fine(tmp_path: Path) -> None
     src = (REFS / "normal_mapping_phong.frag").read_text().replace("fragColor", "outColour")
     assert "eyePos" not in src and "worldPos" not in src
     report = graded(tmp_path, "nm.frag", src, exercise="normal-mapping")
-    assert report["status"] == "graded" and report["passed"], [c["message"] for c in report["checks"]]
+    assert report["status"] == "graded" and report["passed"], [
+        c["message"] for c in report["checks"]
+    ]
 
 
 def test_ignoring_light_color_fails_the_spotlight_check(tmp_path: Path) -> None:

@@ -36,16 +36,20 @@ camera: {fov: 38.0, near: 0.1, far: 50.0, target: [0.0, 0.0, 0.0]}
 
 poses:
   # Chosen by rendering the reference's specular term alone: in every canonical pose the
-  # highlight covers a clear part of a visible face, and it moves between the cameras of a light.
+  # highlight covers a clear part of a visible face, and it moves between the cameras of a light;
+  # the highlights fall on the +z, -x and +x faces (three different tangent frames).
   cameras:
     left:        [-1.46, 1.12, 5.08]
     far-left:    [-3.93, 1.12, 3.53]
     right:       [1.46, 1.12, 5.08]
     side-left:   [-5.2, 1.12, 0.92]
     front-right: [2.8, 1.12, 4.48]
+    east:        [5.08, 1.12, 1.46]
+    north-east:  [3.53, 1.12, 3.93]
   lights:
     key:  [2.17, 1.16, 3.76]
     side: [-3.76, 1.16, 2.17]
+    back-right: [3.76, 1.16, -2.17]   # puts the highlight on the +x face (a non-identity frame)
   canonical:
     - [left, key]
     - [far-left, key]
@@ -55,6 +59,8 @@ poses:
     - [front-right, side]
     - [left, side]
     - [right, side]
+    - [east, back-right]
+    - [north-east, back-right]
   stress:
     - name: light-grazing
       camera: [3.2, 2.3, 3.6]

@@ -39,7 +39,8 @@ from grader.checks import ids as check_ids
 from grader.errors import GraderError
 from grader.paths import EXERCISES, TEMPLATES
 
-DEFAULT_TIMEOUT = 4.0  # a correct submission takes ~0.3 s with its HTML; the corpus' heavy ones run minutes
+# A correct submission takes ~0.3 s with its HTML; the corpus' heavy ones run for minutes.
+DEFAULT_TIMEOUT = 4.0
 DEFAULT_FACTORY = "grader.engine:Grader"
 #: Bump when the batch's own part of a report changes meaning (invalidates every cache entry).
 CACHE_VERSION = 1

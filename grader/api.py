@@ -98,6 +98,10 @@ def render(
         raise StudentFileError(
             f"rendering took longer than {timeout:.0f} s; the shader is too heavy"
         ) from None
+    except worker.ChildFailed as exc:
+        if exc.kind in OUR_ERRORS:
+            raise GraderError(str(exc).split(": ", 1)[-1]) from exc
+        raise GraderError(f"internal error while rendering: {exc}") from exc
     if "compile_error" in answer:
         lines = [f"{sub.name}:{m['line'] or '?'}: {m['message']}" for m in answer["compile_error"]]
         raise StudentFileError("the shader does not compile:\n" + "\n".join(lines))
@@ -150,7 +154,10 @@ def _render_child(
     stem = Path(name).stem
     files, imgs = [], []
     for pose in scene.select(poses):
-        img = renderer.render(prog, pose, d3d=prepared.d3d)
+        try:
+            img = renderer.render(prog, pose, d3d=prepared.d3d, samplers=prepared.sampler_states)
+        except ShaderBuildError as exc:  # a uniform of the wrong type
+            return {"compile_error": [{"line": None, "message": exc.log}]}
         imgs.append(img)
         f = folder / f"{stem}_{pose.name}.png"
         f.write_bytes(images.to_png_bytes(img))
@@ -161,6 +168,7 @@ def _render_child(
     return {"files": files, "sheet": str(sheet), "seconds": time.perf_counter() - start}
 
 
+OUR_ERRORS = ("GraderError", "ConfigError", "EnvironmentProblem", "UsageError")
 CHECK_TIMEOUT = 15.0  # cold grading takes ~1 s; a student waits no longer than this
 
 
@@ -189,15 +197,19 @@ def check(
     if size is not None and not 32 <= size <= 1024:
         raise UsageError(f"--size must be between 32 and 1024, got {size}")
     name = str(path)
-    data = read_bytes(path)
+    if path.is_dir():
+        raise UsageError(f"{path} is a folder; grade a folder of submissions with 'batch'")
+    data = b""
     try:
+        data = read_bytes(path)
         sub = load(data=data, name=path.name, language=language)
     except SubmissionError as exc:
-        if exercise is None:
+        guess = exercise or detect_exercise(path.name, "")
+        if guess is None:
             raise UsageError(
                 f"{exc}; and without --exercise there is nothing to grade it against"
             ) from None
-        ex = resolve_exercise(exercise, Submission(path.name, "", "glsl", ""))
+        ex = resolve_exercise(guess, Submission(path.name, "", "glsl", ""))
         report = engine.failure_report(
             exercise=ex,
             submission=name,
@@ -236,6 +248,8 @@ def check(
             message=f"grading took longer than {timeout:g} s: the shader is too slow (long loops?)",
         )
     except worker.ChildFailed as exc:
+        if exc.kind in OUR_ERRORS:  # broken scene data, no EGL: ours, exit 2, one line
+            raise GraderError(str(exc).split(": ", 1)[-1]) from exc
         report = engine.failure_report(
             exercise=ex,
             submission=name,

@@ -203,6 +203,8 @@ def check(
         click.echo(render_text(report, color=color), nl=False)
         if html is not None:
             click.echo(f"HTML report: {html}")
+    if report["status"] == "internal_error":  # the grader failed, not the submission (SPEC §3)
+        ctx.exit(int(ExitStatus.USAGE))
     ctx.exit(int(ExitStatus.PASSED if report["passed"] else ExitStatus.NOT_PASSED))
 
 

@@ -8,8 +8,10 @@ workers). A student's failure is a report, never an exception.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import time
+import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -17,6 +19,7 @@ import numpy as np
 
 from grader import __version__, checks, gl, metrics, paths
 from grader.checks import Evidence, Measure, RenderSet
+from grader.errors import ConfigError
 from grader.frontend import Prepared, prepare
 from grader.mistakes import Mistake, load_mistakes
 from grader.render import Program, Renderer, ShaderBuildError
@@ -100,6 +103,10 @@ class Grader:
                     self.pose_set,
                     self.info["renderer"],
                     self.info["version"],
+                    str(DIAGNOSIS_SIZE),
+                    repr(DIAGNOSIS_VARIANTS[exercise]),
+                    *(f.read_text(encoding="utf-8") for f in reference_files(exercise).values()),
+                    template_file(exercise).read_text(encoding="utf-8"),
                 ]
             ).encode()
         ).hexdigest()[:20]
@@ -133,7 +140,7 @@ class Grader:
         return out
 
     def _compile_file(self, r: Renderer, path: Path) -> Program:
-        return r.program(path.read_text(encoding="utf-8"))
+        return r.own_program(path)
 
     def fixed(self) -> dict[str, Any]:
         """Renders that do not depend on the student: made on first use, then kept."""
@@ -184,7 +191,12 @@ class Grader:
         }
         sources |= {m.id: m.source for m in self.mistakes}
         for name, src in sources.items():
-            prog = r.program(src)
+            try:
+                prog = r.program(src)
+            except ShaderBuildError as exc:  # a known mistake that does not build: our data
+                raise ConfigError(
+                    f"known mistake {name!r} does not build: {exc.log[:200]}"
+                ) from None
             sets[name] = RenderSet(
                 {
                     k: v[..., :3].astype(np.float16)
@@ -251,7 +263,24 @@ class Grader:
         language: str | None = None,
         entry: str | None = None,
     ) -> dict[str, Any]:
-        """The SPEC §3 report of one file's bytes; never raises for the student's fault."""
+        """The SPEC §3 report of one file's bytes; never raises for the student's fault.
+
+        Overflow in a student's colours is measured, not warned about on stderr.
+        """
+        with np.errstate(all="ignore"):
+            return self._grade(
+                source=source, submission=submission, html=html, language=language, entry=entry
+            )
+
+    def _grade(
+        self,
+        *,
+        source: bytes,
+        submission: str,
+        html: Path | None = None,
+        language: str | None = None,
+        entry: str | None = None,
+    ) -> dict[str, Any]:
         timings: dict[str, float] = {}
         start = time.perf_counter()
         try:
@@ -272,6 +301,7 @@ class Grader:
         try:
             prepared = prepare(sub, exercise=self.exercise, entry=entry)
             timings["translate"] = prepared.translate_seconds
+            fixed = self.fixed()  # before the student's program exists: nothing to leak if it fails
             t = time.perf_counter()
             try:
                 prog = self.renderer.program(prepared.glsl)
@@ -283,7 +313,6 @@ class Grader:
                     msgs, compile_hint(sub.text, msgs, known_names=interface_names(self.scene))
                 ) from None
             timings["compile"] = time.perf_counter() - t
-            fixed = self.fixed()
             t = time.perf_counter()
             try:
                 student = self._render_set(
@@ -444,8 +473,8 @@ def _load_sets(path: Path) -> dict[str, RenderSet] | None:
                 name, variant, pose = key.split("|")
                 sets.setdefault(name, RenderSet())[(variant, pose)] = data[key]
             return sets
-    except (OSError, ValueError, KeyError):
-        return None
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):
+        return None  # a damaged cache only costs the time to render again
 
 
 def _save_sets(path: Path, sets: dict[str, RenderSet]) -> None:
@@ -456,6 +485,9 @@ def _save_sets(path: Path, sets: dict[str, RenderSet]) -> None:
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz")
+    except OSError:
+        return
+    try:
         with os.fdopen(fd, "wb") as fh:
             arrays: dict[str, Any] = {
                 f"{n}|{v}|{p}": a for n, rs in sets.items() for (v, p), a in rs.items()
@@ -464,7 +496,8 @@ def _save_sets(path: Path, sets: dict[str, RenderSet]) -> None:
             savez(fh, **arrays)
         os.replace(tmp, path)
     except OSError:
-        pass
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
 
 
 def plain(report: dict[str, Any]) -> dict[str, Any]:
@@ -473,7 +506,18 @@ def plain(report: dict[str, Any]) -> dict[str, Any]:
 
     from grader.worker import jsonable
 
-    return dict(json.loads(json.dumps(report, default=jsonable, allow_nan=False)))
+    return dict(json.loads(json.dumps(_finite(report), default=jsonable, allow_nan=False)))
+
+
+def _finite(obj: Any) -> Any:
+    """Non-finite floats (a student's overflow reaching a metric) as null: JSON has no Inf."""
+    if isinstance(obj, float | np.floating):
+        return float(obj) if np.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_finite(v) for v in obj]
+    return obj
 
 
 def run_checks(ev: Evidence, rubric: Rubric, *, language: str = "glsl") -> list[dict[str, Any]]:

@@ -8,11 +8,13 @@ are rendered once per pose and shared by every shader graded in the same process
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from grader import geometry, gl
+from grader.errors import ConfigError
 from grader.scene import Pose, Scene, TextureSpec, UniformValue, pose_uniforms
 from grader.shaders import assemble
 
@@ -118,9 +120,8 @@ class Renderer:
                 }
             )
         if "shadow_depth" in scene.passes:
-            self._depth_prog = self.program(
-                (scene.folder / "depth.frag").read_text(),
-                vertex=(scene.folder / "depth.vert").read_text(),
+            self._depth_prog = self.res.add(
+                self.own_program(scene.folder / "depth.frag", vertex=scene.folder / "depth.vert")
             )
             assert scene.light is not None
             n = scene.light.shadow_map_size
@@ -142,10 +143,21 @@ class Renderer:
     def analysis_program(self) -> Program:
         """The grader's G-buffer shader of this scene (see scenes/<exercise>/analysis.frag)."""
         if self._analysis is None:
-            self._analysis = self.res.add(
-                self.program((self.scene.folder / "analysis.frag").read_text())
-            )
+            self._analysis = self.res.add(self.own_program(self.scene.folder / "analysis.frag"))
         return self._analysis
+
+    def own_program(self, fragment: Path, *, vertex: Path | None = None) -> Program:
+        """A program from the grader's own files: failing to build it is our error (exit 2)."""
+        try:
+            return self.program(
+                fragment.read_text(encoding="utf-8"),
+                vertex=vertex.read_text(encoding="utf-8") if vertex else None,
+            )
+        except ShaderBuildError as exc:
+            first = exc.log.strip().splitlines()[-1] if exc.log.strip() else "?"
+            raise ConfigError(
+                f"{fragment}: the grader's own shader does not build: {first}"
+            ) from None
 
     # -- passes -----------------------------------------------------------------------------
 
@@ -270,7 +282,8 @@ class Renderer:
         for name, unit in TEXTURE_UNITS.items():
             self._set(prog, name, unit)
         bound = [
-            self._sampler(state).use(location=TEXTURE_UNITS[name]) or TEXTURE_UNITS[name]
+            self._sampler(state, mipmaps=name != "shadowMap").use(location=TEXTURE_UNITS[name])
+            or TEXTURE_UNITS[name]
             for name, state in (samplers or {}).items()
             if name in TEXTURE_UNITS
         ]
@@ -285,9 +298,14 @@ class Renderer:
                 self._sampler_clear(unit)
         return self.target.read()
 
-    def _sampler(self, state: Any) -> Any:
-        """A GL sampler object for an HLSL sampler_state (filter and address mode), cached."""
-        key = (state.filter, state.address)
+    def _sampler(self, state: Any, *, mipmaps: bool = True) -> Any:
+        """A GL sampler object for an HLSL sampler_state (filter and address mode), cached.
+
+        A texture without mip levels (the shadow map) gets the min/mag part only: with a mipmap
+        filter GL would treat it as incomplete and read 0, where Direct3D samples level 0.
+        """
+        filt_name = state.filter if mipmaps or state.filter != "mipmap" else "linear"
+        key = (filt_name, state.address)
         sampler = self._samplers.get(key)
         if sampler is None:
             ctx = self.ctx
@@ -295,7 +313,7 @@ class Renderer:
                 "nearest": (ctx.NEAREST, ctx.NEAREST),
                 "linear": (ctx.LINEAR, ctx.LINEAR),
                 "mipmap": (ctx.LINEAR_MIPMAP_LINEAR, ctx.LINEAR),
-            }[state.filter]
+            }[filt_name]
             wrap = state.address in ("wrap", "mirror")  # no mirrored repeat in moderngl: wrap
             border = (0.0, 0.0, 0.0, 0.0) if state.address == "border" else None
             sampler = self.res.add(

@@ -60,14 +60,24 @@ def assemble(text: str) -> Assembled:
             version_line,
         )
     lines = text.split("\n")
+    code_lines = code.split("\n")
+    # our lines go after the #extension directives that must follow #version directly
+    insert_at = version_line
+    for i in range(version_line, len(code_lines)):
+        stripped = code_lines[i].strip()
+        if re.match(r"#\s*extension\b", stripped):
+            insert_at = i + 1
+        elif stripped:
+            break
     preamble: list[str] = []
     uses_frag_color = re.search(r"\bgl_FragColor\b", code) is not None
     if uses_frag_color and not _OUT_RE.search(code):
         preamble += ["out vec4 grader_FragColor;", "#define gl_FragColor grader_FragColor"]
-    head = lines[:version_line]
-    head[-1] = f"#version {version} core" if profile == "compatibility" else head[-1]
-    body = lines[version_line:]
-    out = [*head, *preamble, f"#line {version_line + 1}", *body]
+    head = lines[:insert_at]
+    if profile == "compatibility":
+        head[version_line - 1] = f"#version {version} core"
+    body = lines[insert_at:]
+    out = [*head, *preamble, f"#line {insert_at + 1}", *body]
     return Assembled("\n".join(out), version, len(preamble) + 1)
 
 

@@ -27,7 +27,12 @@ class ChildTimeout(Exception):
 
 
 class ChildFailed(Exception):
-    """The child died (signal, exit) or raised: message says how."""
+    """The child died (signal, exit) or raised: message says how; ``kind`` the exception's class
+    name when it raised (so the parent can tell our configuration errors from crashes)."""
+
+    def __init__(self, message: str, kind: str = "") -> None:
+        super().__init__(message)
+        self.kind = kind
 
 
 def jsonable(obj: Any) -> Any:
@@ -85,7 +90,7 @@ def run_in_child(
     answer = json.loads(data.decode("utf-8"))
     answer["seconds"] = time.monotonic() - start
     if not answer["ok"]:
-        raise ChildFailed(answer["error"]) from _Remote(answer["traceback"])
+        raise ChildFailed(answer["error"], answer.get("type", "")) from _Remote(answer["traceback"])
     return dict(answer["value"])
 
 

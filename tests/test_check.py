@@ -228,3 +228,69 @@ def test_html_report_is_written(tmp_path: Path) -> None:
     assert text.count("data:image/png;base64,") >= 3 * 6, "reference, student, difference per pose"
     for c in report["checks"]:
         assert c["id"] in text
+
+
+def test_overflowing_colours_are_graded_with_valid_json(tmp_path: Path) -> None:
+    src = (
+        (REFS / "normal_mapping_blinn.frag")
+        .read_text()
+        .replace("fragColor = vec4(ambient + diffuse + specular, 1.0);", "fragColor = vec4(3e38);")
+    )
+    f = write(tmp_path, "huge.frag", src)
+    out = cli("check", str(f), "--exercise", "normal-mapping", "--format", "json")
+    report = json.loads(out.stdout)  # strict JSON: no Infinity
+    assert out.returncode == 1 and report["status"] == "graded", report["status"]
+    assert "Warning" not in out.stderr, out.stderr[-500:]
+
+
+def test_gl_fragcolor_with_extension_lines(tmp_path: Path) -> None:
+    src = GOOD_SM.replace(
+        "#version 330 core\n",
+        "#version 330 core\n#extension GL_ARB_shading_language_420pack : enable\n",
+    )
+    src = src.replace("out vec4 fragColor;\n", "").replace("fragColor", "gl_FragColor")
+    report = graded(tmp_path, "s.frag", src, exercise="shadow-mapping")
+    assert report["status"] == "graded" and report["passed"], report.get("compile_errors")
+
+
+def test_empty_file_named_for_its_exercise_is_invalid_input(tmp_path: Path) -> None:
+    f = write(tmp_path, "shadow_mapping.frag", b"")
+    out = cli("check", str(f), "--format", "json")
+    assert out.returncode == 1 and json.loads(out.stdout)["status"] == "invalid_input", out.stderr
+
+
+def test_a_folder_is_a_usage_error(tmp_path: Path) -> None:
+    out = cli("check", str(tmp_path), "--exercise", "normal-mapping")
+    assert out.returncode == 2 and "batch" in out.stderr, out.stderr
+
+
+def test_our_broken_scene_data_exits_2(tmp_path: Path) -> None:
+    import shutil
+
+    data = tmp_path / "data"
+    for d in ("scenes", "reference_shaders", "student_templates"):
+        shutil.copytree(ROOT / d, data / d)
+    (data / "scenes" / "shadow-mapping" / "analysis.frag").write_text(
+        "#version 330 core\ngarbage\n"
+    )
+    out = cli(
+        "check",
+        str(REFS / "shadow_mapping.frag"),
+        "--exercise",
+        "shadow-mapping",
+        env={"SHADER_GRADER_DATA": str(data)},
+    )
+    assert out.returncode == 2, (out.returncode, out.stdout[-500:], out.stderr[-500:])
+    assert out.stderr.count("\n") == 1, out.stderr
+
+
+def test_hlsl_mip_filter_on_the_shadow_map_samples_level_0(tmp_path: Path) -> None:
+    src = (REFS / "shadow_mapping.fx").read_text()
+    assert "MipFilter = None" in src or "MipFilter = NONE" in src
+    src = src.replace("MipFilter = None", "MipFilter = Linear").replace(
+        "MipFilter = NONE", "MipFilter = LINEAR"
+    )
+    report = graded(tmp_path, "s.fx", src, exercise="shadow-mapping")
+    assert report["passed"] and report["score"] == 100, [
+        c["message"] for c in report["checks"] if not c["passed"]
+    ]

@@ -9,11 +9,12 @@ workers). A student's failure is a report, never an exception.
 from __future__ import annotations
 
 import contextlib
+import functools
 import hashlib
 import time
 import zipfile
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar, cast
 
 import numpy as np
 
@@ -24,10 +25,11 @@ from grader.frontend import Prepared, prepare
 from grader.mistakes import Mistake, load_mistakes
 from grader.render import Program, Renderer, ShaderBuildError
 from grader.rubric import Rubric, load_rubric
-from grader.scene import Pose, Scene, load_scene
+from grader.scene import Scene, load_scene
 from grader.shaders import CompileFailure, Message, compile_hint, parse_driver_log
 from grader.submission import Submission, SubmissionError, load
 
+F = TypeVar("F", bound=Any)
 SCHEMA_VERSION = 1
 DEFAULT_SIZE = 96
 DIAGNOSIS_SIZE = 64
@@ -62,6 +64,17 @@ def interface_names(scene: Scene) -> frozenset[str]:
     else:
         names |= {"normalMap", "lightPos", "eyePos"}
     return frozenset(names)
+
+
+def _numpy_quiet(fn: F) -> F:
+    """Overflow in a student's colours is measured, not warned about on stderr."""
+
+    @functools.wraps(fn)
+    def quiet(*args: Any, **kwargs: Any) -> Any:
+        with np.errstate(all="ignore"):
+            return fn(*args, **kwargs)
+
+    return cast(F, quiet)
 
 
 class Grader:
@@ -254,6 +267,7 @@ class Grader:
 
     # -- grading --------------------------------------------------------------------------
 
+    @_numpy_quiet
     def grade(
         self,
         *,
@@ -263,24 +277,7 @@ class Grader:
         language: str | None = None,
         entry: str | None = None,
     ) -> dict[str, Any]:
-        """The SPEC §3 report of one file's bytes; never raises for the student's fault.
-
-        Overflow in a student's colours is measured, not warned about on stderr.
-        """
-        with np.errstate(all="ignore"):
-            return self._grade(
-                source=source, submission=submission, html=html, language=language, entry=entry
-            )
-
-    def _grade(
-        self,
-        *,
-        source: bytes,
-        submission: str,
-        html: Path | None = None,
-        language: str | None = None,
-        entry: str | None = None,
-    ) -> dict[str, Any]:
+        """The SPEC §3 report of one file's bytes; never raises for the student's fault."""
         timings: dict[str, float] = {}
         start = time.perf_counter()
         try:
@@ -664,4 +661,4 @@ def failure_report(
     return report
 
 
-__all__ = ["DEFAULT_SIZE", "Grader", "Pose", "failure_report"]
+__all__ = ["DEFAULT_SIZE", "Grader", "failure_report"]

@@ -11,7 +11,10 @@ APT_PACKAGES := libegl1 libgl1 libegl-mesa0 libgl1-mesa-dri glslang-tools spirv-
 
 .PHONY: setup system-packages demo test lint bench assets clean
 
+# Byte-compiled once here, so a cold `check` does not compile the package's modules again each
+# time where PYTHONDONTWRITEBYTECODE is set (CI images often set it); cheap when up to date.
 setup: system-packages $(STAMP)
+	@$(BIN)/python -m compileall -q grader
 
 system-packages:
 	@missing=""; for p in $(APT_PACKAGES); do \

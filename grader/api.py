@@ -186,7 +186,6 @@ def check(
     (missing file, unknown exercise, broken rubric) raises UsageError / ConfigError.
     """
     from grader import worker
-    from grader.report import html as html_writer
     from grader.rubric import load_rubric
     from grader.scoring import failure_report
 
@@ -220,8 +219,7 @@ def check(
             message=str(exc),
             rubric=load_rubric(settings.exercise, rubric),
         )
-        if html is not None:
-            html_writer.write(html, report)
+        _write_html(html, report)
         return report
     settings = Settings(
         exercise=resolve_exercise(exercise, sub),
@@ -254,9 +252,16 @@ def check(
             message=f"the grader failed on this file: {exc}",
             rubric=rules,
         )
-    if html is not None:
-        html_writer.write(html, report)
+    _write_html(html, report)
     return report
+
+
+def _write_html(path: Path | None, report: Report) -> None:
+    """The HTML report of a file the worker could not grade (it writes the others itself)."""
+    if path is not None:
+        from grader.report import html as html_writer  # Jinja2: only when asked for
+
+        html_writer.write(path, report)
 
 
 def calibrate(

@@ -128,3 +128,49 @@ class FloatTarget:
         self.fbo.release()
         self.depth.release()
         self.color.release()
+
+
+_GL_TEXTURE_2D, _GL_RGB8, _GL_RGB, _GL_UNSIGNED_BYTE = 0x0DE1, 0x8051, 0x1907, 0x1401
+_GL_UNPACK_ALIGNMENT = 0x0CF5
+_libgl: Any = None
+
+
+def _gl_function(name: str) -> Any:
+    """A GL 1.0 entry point of the library the context was made with (exported by libGL)."""
+    global _libgl
+    if _libgl is None:
+        import ctypes
+
+        _libgl = ctypes.CDLL("libGL.so.1")
+    return getattr(_libgl, name)
+
+
+def mipmapped_texture(ctx: Any, levels: list[np.ndarray]) -> Any:
+    """An RGB8 texture with the given mip chain (uint8 (H, W, 3) arrays, halving to 1x1).
+
+    The chain is computed on our side (see render.texture_levels) and uploaded level by level.
+    moderngl can only fill levels that ``build_mipmaps`` allocated, and on llvmpipe the first
+    ``build_mipmaps`` of a process compiles Mesa's blit shaders: 0.12 s of every cold
+    ``check``. glTexImage2D allocates and fills a level in one call, so it is used directly.
+    """
+    import ctypes
+
+    base = levels[0]
+    tex = ctx.texture((base.shape[1], base.shape[0]), 3, np.ascontiguousarray(base).tobytes())
+    tex.use(0)
+    pixel_store, image = _gl_function("glPixelStorei"), _gl_function("glTexImage2D")
+    pixel_store(_GL_UNPACK_ALIGNMENT, 1)
+    for level, img in enumerate(levels[1:], start=1):
+        data = np.ascontiguousarray(img, dtype=np.uint8)
+        image(
+            _GL_TEXTURE_2D,
+            level,
+            _GL_RGB8,
+            data.shape[1],
+            data.shape[0],
+            0,
+            _GL_RGB,
+            _GL_UNSIGNED_BYTE,
+            data.ctypes.data_as(ctypes.c_void_p),
+        )
+    return tex

@@ -7,10 +7,6 @@ of compiling and rendering the references again.
 
 from __future__ import annotations
 
-import contextlib
-import os
-import tempfile
-import zipfile
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -18,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from grader import paths
+from grader import arraystore, paths
 from grader.checks import RenderSet
 from grader.render import Program, Renderer
 from grader.scene import Pose, Scene
@@ -82,7 +78,7 @@ def make_fixed(
     r: Renderer, scene: Scene, canonical: tuple[Pose, ...], exercise: str, *, key: str
 ) -> Fixed:
     """From the disk cache when its key matches, else rendered (and cached)."""
-    cache = paths.cache_dir() / f"references-{exercise}-{key}.npz"
+    cache = paths.cache_dir() / f"references-{exercise}-{key}.sga"
     sets = load_sets(cache)
     if sets is None or "gbuffer" not in sets or "template" not in sets:
         sets = {}
@@ -104,33 +100,17 @@ def make_fixed(
 
 
 def load_sets(path: Path) -> dict[str, RenderSet] | None:
-    """Render sets from our own cache file (numpy arrays only: never a pickle)."""
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            sets: dict[str, RenderSet] = {}
-            for key in data.files:
-                name, variant, pose = key.split("|")
-                sets.setdefault(name, RenderSet())[(variant, pose)] = data[key]
-            return sets
-    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):
-        return None  # a damaged or missing cache only costs the time to render again
+    """Render sets from our own cache file (plain arrays only: never a pickle)."""
+    data = arraystore.load(path)
+    if data is None:
+        return None
+    sets: dict[str, RenderSet] = {}
+    for key, a in data.items():
+        name, variant, pose = [*key.split("|"), "", ""][:3]
+        sets.setdefault(name, RenderSet())[(variant, pose)] = a
+    return sets
 
 
 def save_sets(path: Path, sets: dict[str, RenderSet]) -> None:
-    """Write atomically; a cache that cannot be written only costs time."""
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz")
-    except OSError:
-        return
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            arrays: dict[str, Any] = {
-                f"{n}|{v}|{p}": a for n, rs in sets.items() for (v, p), a in rs.items()
-            }
-            savez: Any = np.savez  # numpy's stub types **kwds as its allow_pickle flag
-            savez(fh, **arrays)
-        os.replace(tmp, path)
-    except OSError:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
+    """A cache that cannot be written only costs time (see arraystore)."""
+    arraystore.save(path, {f"{n}|{v}|{p}": a for n, rs in sets.items() for (v, p), a in rs.items()})

@@ -63,22 +63,53 @@ def load_texture_image(spec: TextureSpec) -> np.ndarray:
     return img.astype(np.uint8)
 
 
-def normal_mips(img: np.ndarray) -> list[np.ndarray]:
-    """A normal map's mip chain with each level's averaged normals renormalised.
+def mip_chain(img: np.ndarray, *, normals: bool = False) -> list[np.ndarray]:
+    """A texture's mip levels down to 1x1, each a 2x2 box filter of the one above (as GL's
+    generated mipmaps).
 
-    A plain box-filtered mip level holds averages of unit normals, shorter than 1 where the
-    relief bends; at the grading size the cube is seen at level 3 to 4, so a decoded normal that
-    the student does not normalise (the handout asks only to scale [0,1] to [-1,1]) came out
-    about 3 % short and shaded visibly darker than a normalised one. Renormalised levels give
-    unit normals at every level, as the texture itself does.
+    ``normals``: each level's averaged normals are renormalised. A plain box-filtered level
+    holds averages of unit normals, shorter than 1 where the relief bends; at the grading size
+    the cube is seen at level 3 to 4, so a decoded normal that the student does not normalise
+    (the handout asks only to scale [0,1] to [-1,1]) came out about 3 % short and shaded
+    visibly darker than a normalised one. Renormalised levels give unit normals at every level,
+    as the texture itself does.
     """
     levels = [img]
-    n = img.astype(np.float32) / 255.0 * 2.0 - 1.0
-    while min(n.shape[:2]) > 1:
-        h, w = n.shape[0] // 2, n.shape[1] // 2
-        n = n[: 2 * h, : 2 * w].reshape(h, 2, w, 2, 3).mean(axis=(1, 3))
-        n /= np.maximum(np.linalg.norm(n, axis=-1, keepdims=True), 1e-6)
-        levels.append(np.clip(np.rint((n + 1.0) * 0.5 * 255.0), 0, 255).astype(np.uint8))
+    v = img.astype(np.float32) / 255.0
+    if normals:
+        v = v * 2.0 - 1.0
+    while max(v.shape[:2]) > 1:
+        h, w = max(v.shape[0] // 2, 1), max(v.shape[1] // 2, 1)
+        sy, sx = (2 if v.shape[0] > 1 else 1), (2 if v.shape[1] > 1 else 1)
+        v = v[: sy * h, : sx * w].reshape(h, sy, w, sx, 3).mean(axis=(1, 3))
+        if normals:
+            v /= np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-6)
+        out = (v + 1.0) * 0.5 if normals else v
+        levels.append(np.clip(np.rint(out * 255.0), 0, 255).astype(np.uint8))
+    return levels
+
+
+#: Bump when mip_chain's output changes: it names the cached chains.
+MIP_FORMAT = 1
+
+
+def texture_levels(spec: TextureSpec, *, normals: bool) -> list[np.ndarray]:
+    """A texture's mip chain, from the disk cache for texture files (decoding the PNG and
+    filtering it took 0.1 s of every cold check)."""
+    if spec.file is None:
+        return mip_chain(load_texture_image(spec), normals=normals)
+    import hashlib
+
+    from grader import arraystore, paths
+
+    data = spec.file.read_bytes()
+    key = hashlib.sha256(data + f"{normals}{MIP_FORMAT}".encode()).hexdigest()[:20]
+    cache = paths.cache_dir() / f"texture-{spec.file.stem}-{key}.sga"
+    stored = arraystore.load(cache)
+    if stored is not None and len(stored) > 0:
+        return [stored[str(i)] for i in range(len(stored))]
+    levels = mip_chain(load_texture_image(spec), normals=normals)
+    arraystore.save(cache, {str(i): a for i, a in enumerate(levels)})
     return levels
 
 
@@ -121,12 +152,8 @@ class Renderer:
             }
             textures = {}
             for name, spec in obj.textures.items():
-                img = load_texture_image(spec)
-                tex = self.res.add(ctx.texture((img.shape[1], img.shape[0]), 3, img.tobytes()))
-                tex.build_mipmaps()
-                if name == "normalMap":  # unit normals at every mip level, see normal_mips
-                    for level, data in enumerate(normal_mips(img)[1:], start=1):
-                        tex.write(data.tobytes(), level=level)
+                levels = texture_levels(spec, normals=name == "normalMap")
+                tex = self.res.add(gl.mipmapped_texture(ctx, levels))
                 tex.filter = (ctx.LINEAR_MIPMAP_LINEAR, ctx.LINEAR)
                 tex.repeat_x = tex.repeat_y = True
                 textures[name] = tex

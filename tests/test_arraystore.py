@@ -1,0 +1,71 @@
+"""The array caches: a damaged or foreign file is no cache, never a crash; old files go."""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from grader import arraystore
+
+
+def test_round_trip_keeps_dtype_shape_and_values(tmp_path: Path) -> None:
+    arrays = {
+        "img": np.random.default_rng(1).random((5, 7, 4), dtype=np.float32),
+        "mask": np.arange(12).reshape(3, 4) % 2 == 0,
+        "levels": np.arange(9, dtype=np.uint8),
+        "empty": np.zeros((0, 3), np.float64),
+    }
+    path = tmp_path / "kind-abc.sga"
+    arraystore.save(path, arrays)
+    back = arraystore.load(path)
+    assert back is not None and list(back) == list(arrays)
+    for name, a in arrays.items():
+        assert back[name].dtype == a.dtype and back[name].shape == a.shape, name
+        assert np.array_equal(back[name], a), f"{name}: values differ after the round trip"
+
+
+def test_objects_are_refused_on_save() -> None:
+    with pytest.raises(TypeError, match="dtype object"):
+        arraystore.save(Path("/nonexistent/x-1.sga"), {"o": np.array([None], dtype=object)})
+
+
+@pytest.mark.parametrize("cut", [0, 3, 11, 40, -1])
+def test_a_truncated_file_is_no_cache(tmp_path: Path, cut: int) -> None:
+    path = tmp_path / "kind-abc.sga"
+    arraystore.save(path, {"a": np.ones((64, 64), np.float32)})
+    data = path.read_bytes()
+    path.write_bytes(data[:cut] if cut >= 0 else data[:-1])
+    assert arraystore.load(path) is None
+
+
+def test_a_forged_header_is_no_cache(tmp_path: Path) -> None:
+    """A header naming a pickle-able dtype or an offset past the end reads as no cache."""
+    for entry in (["object", [1], 0], ["float32", [10**9], 0], ["float32", [1], -64], "x"):
+        head = json.dumps({"a": entry}).encode()
+        path = tmp_path / "kind-forged.sga"
+        path.write_bytes(arraystore.MAGIC + len(head).to_bytes(8, "little") + head + b"\0" * 64)
+        assert arraystore.load(path) is None, f"header {entry!r} was accepted"
+    (tmp_path / "kind-other.sga").write_bytes(b"PK\x03\x04 a zip, not ours")
+    assert arraystore.load(tmp_path / "kind-other.sga") is None
+
+
+def test_saving_prunes_older_files_of_the_same_kind_only(tmp_path: Path) -> None:
+    for i in range(6):
+        p = tmp_path / f"references-normal-mapping-{i:04d}.sga"
+        arraystore.save(p, {"a": np.zeros(1, np.float32)})
+        os.utime(p, (1000 + i, 1000 + i))
+    (tmp_path / "references-normal-mapping-old.npz").write_bytes(b"old format")
+    (tmp_path / "references-shadow-mapping-0001.sga").write_bytes(b"another kind")
+    arraystore.save(tmp_path / "references-normal-mapping-new.sga", {"a": np.zeros(1, np.int32)})
+    left = sorted(p.name for p in tmp_path.iterdir())
+    assert left == [
+        "references-normal-mapping-0003.sga",
+        "references-normal-mapping-0004.sga",
+        "references-normal-mapping-0005.sga",
+        "references-normal-mapping-new.sga",
+        "references-shadow-mapping-0001.sga",
+    ], f"kept {left}"

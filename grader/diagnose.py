@@ -1,8 +1,10 @@
 """Known mistakes the student's renders resemble (the library under ``scenes/*/mistakes``).
 
-Each known mistake is rendered once, small (DIAGNOSIS_SIZE), and kept on disk; a student's
-small renders are compared with all of them at once (one array operation). A mistake is named
-when the student is much nearer to it than to any reference and it explains a failed check.
+Each known mistake, and each pair of them made at once, is rendered once, small
+(DIAGNOSIS_SIZE), and kept on disk; a student's small renders are compared with all of them at
+once (one array operation). A mistake is named when the student is much nearer to it than to
+any reference and it explains a failed check; two are named, each with its own fix, when the
+student is much nearer still to the pair made at once than to either alone.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from grader import metrics, paths
 from grader.checks import RenderSet
 from grader.errors import ConfigError
 from grader.frontend import Prepared
-from grader.mistakes import Mistake
+from grader.mistakes import Mistake, Pair, pairs
 from grader.references import load_sets, reference_files, render_set, save_sets
 from grader.render import Renderer, ShaderBuildError
 from grader.report.model import Diagnosis
@@ -30,6 +32,9 @@ NEARER_THAN_REFERENCE = 0.6
 #: ... and within this factor of the nearest mistake (several may explain one picture).
 NEAR_BEST = 1.25
 MAX_NAMED = 3
+#: Two mistakes are named together when their pair is this much nearer than the nearest one
+#: alone (a second mistake that changes little of the picture is not worth naming).
+PAIR_NEARER = 0.7
 
 
 class Diagnoser:
@@ -48,8 +53,9 @@ class Diagnoser:
         self.scene = scene
         self.canonical = canonical
         self.mistakes = mistakes
+        self.pairs: tuple[Pair, ...] = pairs(mistakes)
         self.variants = VARIANTS[scene.exercise]
-        cache = paths.cache_dir() / f"diagnosis-{scene.exercise}-{key}.npz"
+        cache = paths.cache_dir() / f"diagnosis-{scene.exercise}-{key}.sga"
         sets = load_sets(cache)
         if sets is None:
             sets = self._render_all()
@@ -73,12 +79,15 @@ class Diagnoser:
             for n, f in reference_files(self.scene.exercise).items()
         }
         sources |= {m.id: m.source for m in self.mistakes}
+        sources |= {f"pair:{p.id}": p.source for p in self.pairs}
         sets: dict[str, RenderSet] = {}
         for name, src in sources.items():
             try:
                 prog = self.r.program(src)
-            except ShaderBuildError as exc:  # a known mistake that does not build: our data
-                raise ConfigError(
+            except ShaderBuildError as exc:
+                if name.startswith("pair:"):  # two changes that do not fit together: no pair
+                    continue
+                raise ConfigError(  # a known mistake that does not build: our data
                     f"known mistake {name!r} does not build: {exc.log[:200]}"
                 ) from None
             renders = render_set(
@@ -115,20 +124,53 @@ class Diagnoser:
     def diagnose(self, prepared: Prepared, failed: set[str], language: str) -> list[Diagnosis]:
         dist = self.distances(prepared)
         d_ref = min(d for n, d in dist.items() if n.startswith("reference:"))
+        usable = [m for m in self.mistakes if not m.language or m.language == language]
         found: list[tuple[float, Mistake]] = []
-        for m in self.mistakes:
-            if m.language and m.language != language:
-                continue
+        for m in usable:
             d = dist[m.id]
             if d < NEARER_THAN_REFERENCE * d_ref and failed & set(m.checks):
                 found.append((d, m))
         found.sort(key=lambda x: x[0])
+        two = self._pair(dist, d_ref, failed, language, usable)
+        if two:
+            return two
         if not found:
             return []
         best = found[0][0]
         return [
             _diagnosis(m, language, d, d_ref) for d, m in found if d <= NEAR_BEST * best + 1e-6
         ][:MAX_NAMED]
+
+
+    def _pair(
+        self,
+        dist: dict[str, float],
+        d_ref: float,
+        failed: set[str],
+        language: str,
+        usable: list[Mistake],
+    ) -> list[Diagnosis]:
+        """Both mistakes of the nearest pair, when it is much nearer than either alone and each
+        explains a failed check besides image_match (a mistake that explains nothing failed
+        would name a fix for code that works)."""
+        ok = {m.id for m in usable}
+        own = failed - {"image_match"}
+
+        def explains(p: Pair) -> bool:
+            return bool(own & set(p.first.checks)) and bool(own & set(p.second.checks))
+
+        candidates = [
+            (dist[f"pair:{p.id}"], p)
+            for p in self.pairs
+            if f"pair:{p.id}" in dist and p.first.id in ok and p.second.id in ok and explains(p)
+        ]
+        if not candidates or not usable:
+            return []
+        d, p = min(candidates, key=lambda x: x[0])
+        single = min(dist[m.id] for m in usable)
+        if d >= NEARER_THAN_REFERENCE * d_ref or d >= PAIR_NEARER * single:
+            return []
+        return [_diagnosis(m, language, d, d_ref) for m in (p.first, p.second)]
 
 
 def _diagnosis(m: Mistake, language: str, d: float, d_ref: float) -> Diagnosis:

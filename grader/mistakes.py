@@ -2,10 +2,15 @@
 
 Data, not code: a TA adds a mistake by adding a shader file whose first comment lines say
 ``// mistake:``, ``// title:``, ``// hint:`` and ``// checks:`` (see the folder's README).
+
+Students often make two mistakes at once. The files share one correct solution and mark their
+change with a ``// MISTAKE:`` comment, so two of them combine into the shader that makes both
+(:func:`pairs`): the diagnosis can name each with its own fix instead of the nearer one only.
 """
 
 from __future__ import annotations
 
+import difflib
 import re
 from dataclasses import dataclass
 from functools import cache
@@ -87,3 +92,74 @@ def load_mistakes(exercise: str, folder: Path | None = None) -> tuple[Mistake, .
     if dup:
         raise ConfigError(f"{root}: mistake id {sorted(dup)[0]!r} is used twice")
     return tuple(out)
+
+
+MARK = "MISTAKE"
+
+
+@dataclass(frozen=True)
+class Pair:
+    """Two known mistakes made at once, as one shader."""
+
+    first: Mistake
+    second: Mistake
+    source: str
+
+    @property
+    def id(self) -> str:
+        return f"{self.first.id}+{self.second.id}"
+
+
+def combine(a: str, b: str) -> str | None:
+    """``a`` with ``b``'s own change applied: the hunks where ``b`` carries its ``// MISTAKE``
+    mark replace ``a``'s lines. None when the two change the same lines or ``b`` has no mark."""
+    al, bl = a.splitlines(), b.splitlines()
+    out: list[str] = []
+    applied = False
+    for tag, i1, i2, j1, j2 in difflib.SequenceMatcher(None, al, bl, autojunk=False).get_opcodes():
+        if tag == "equal":
+            out += al[i1:i2]
+            continue
+        mine, theirs = (any(MARK in line for line in part) for part in (al[i1:i2], bl[j1:j2]))
+        if mine and theirs:
+            return None
+        out += bl[j1:j2] if theirs else al[i1:i2]
+        applied = applied or theirs
+    return "\n".join(out) + "\n" if applied else None
+
+
+def pairs(mistakes: tuple[Mistake, ...]) -> tuple[Pair, ...]:
+    """Every two marked mistakes that change different lines, combined; and the pairs written
+    by hand in ``pairs/`` for two mistakes that change the same line (see the README)."""
+    marked = [m for m in mistakes if MARK in m.source]
+    out = list(_written_pairs(mistakes))
+    done = {frozenset((p.first.id, p.second.id)) for p in out}
+    for i, m1 in enumerate(marked):
+        for m2 in marked[i + 1 :]:
+            if m1.language and m2.language and m1.language != m2.language:
+                continue
+            if frozenset((m1.id, m2.id)) in done:
+                continue
+            src = combine(m1.source, m2.source)
+            if src is not None:
+                out.append(Pair(m1, m2, src))
+    return tuple(out)
+
+
+def _written_pairs(mistakes: tuple[Mistake, ...]) -> list[Pair]:
+    """``pairs/*.frag`` next to the mistakes: a header ``// pair: <id>, <id>`` and the shader."""
+    if not mistakes:
+        return []
+    by_id = {m.id: m for m in mistakes}
+    out = []
+    for f in sorted((mistakes[0].file.parent / "pairs").glob("*.frag")):
+        text = f.read_text(encoding="utf-8")
+        h = read_header(f, text)
+        ids = [x.strip() for x in h.get("pair", "").split(",") if x.strip()]
+        if len(ids) != 2 or set(h) - {"pair"}:
+            raise ConfigError(f"{f}: header: expected one line '// pair: <mistake>, <mistake>'")
+        missing = [x for x in ids if x not in by_id]
+        if missing:
+            raise ConfigError(f"{f}: header: pair: no known mistake {missing[0]!r}")
+        out.append(Pair(by_id[ids[0]], by_id[ids[1]], text))
+    return out

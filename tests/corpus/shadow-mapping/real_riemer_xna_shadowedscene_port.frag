@@ -1,5 +1,5 @@
 // expect: fail
-// known: only v-flipped is named: diagnosing two mistakes at once (here also spotlight-dropped) is open
+// known: only v-flipped is named: the port lights only points inside the shadow map (its in-map test), so its missing cone does not look like spotlight-dropped, and the pair spotlight-dropped+v-flipped is four times farther than v-flipped alone; the spotlight check's own hint names the cone
 // fails-exactly: spotlight, shadow_placement, image_match
 // diagnosis: spotlight-dropped, v-flipped
 // source: Riemer Grootjans' XNA shadow-mapping tutorial, ShadowedScenePixelShader (as in github.com/darul360/SpaceJellyMono, SpaceJellyMONO/Content/custom_effects/Shadowed.fx) ported line by line to GLSL: float2/float4->vec2/vec4, tex2D->texture, saturate->clamp(.., 0.0, 1.0), PSIn.Pos2DAsSeenByLight->lightClipPos, PSIn.Position3D->worldPos, PSIn.Normal->worldNormal, PSIn.Tex->uv, xLightPos->lightPos, xLightPower->kDiffuse, xAmbient->kAmbient, ShadowMapSampler->shadowMap, TextureSampler->diffuseMap; realDistance = Pos2DAsSeenByLight.z/w -> the lab's viewPosLight.z / xMaxDepth; kept: the Direct3D lookup v = -y/w/2 + 0.5, the in-map test, (realDistance - 0.01) <= stored, baseColor * (diffuse + ambient) with no light colour and no cone

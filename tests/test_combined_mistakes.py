@@ -1,0 +1,123 @@
+"""Two mistakes at once: the diagnosis names each with its own fix (issue 10, item 4).
+
+The combined shaders here are written from the reference solutions, not from the library's
+mistake files, so the test does not grade the library against itself.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from grader.engine import Grader
+from grader.mistakes import MARK, combine, load_mistakes, pairs
+from grader.settings import Settings
+
+REFS = Path(__file__).resolve().parent.parent / "reference_shaders"
+
+
+def _edits(file: str, *subs: tuple[str, str]) -> str:
+    src = (REFS / file).read_text(encoding="utf-8")
+    for old, new in subs:
+        out = re.sub(old, new, src, count=1)
+        assert out != src, f"{old!r} not found in {file}"
+        src = out
+    return src
+
+
+SM, NM = "shadow_mapping.frag", "normal_mapping_blinn.frag"
+NO_DIVIDE = (r"lightClipPos\.xy / lightClipPos\.w", "lightClipPos.xy")
+NO_SPOT = (r"\* spot \* albedo", "* albedo")
+V_FLIP = (r"vec2 st = lightClipPos\.xy", "vec2 st = vec2(lightClipPos.x, -lightClipPos.y)")
+TRANSPOSED = (r"mat3 tbn = (mat3\([^;]*\));", r"mat3 tbn = transpose(\1);")
+GREEN = (
+    r"texture\(normalMap, uv\)\.rgb \* 2\.0 - 1\.0",
+    "(texture(normalMap, uv).rgb * 2.0 - 1.0) * vec3(1.0, -1.0, 1.0)",
+)
+NO_AMBIENT = (r"fragColor = vec4\(ambient \+ ", "fragColor = vec4(")
+
+#: (exercise, reference file, the two mistakes as (edit, the known mistake it is)).
+CASES = [
+    ("shadow-mapping", SM, ((NO_DIVIDE, "no-perspective-divide"), (NO_SPOT, "spotlight-dropped"))),
+    ("shadow-mapping", SM, ((V_FLIP, "v-flipped"), (NO_SPOT, "spotlight-dropped"))),
+    ("normal-mapping", NM, ((TRANSPOSED, "tbn-transposed"), (GREEN, "green-channel-flipped"))),
+    ("normal-mapping", NM, ((NO_AMBIENT, "ambient-missing"), (GREEN, "green-channel-flipped"))),
+]
+IDS = ["+".join(m for _, m in c[2]) for c in CASES]
+
+
+@pytest.fixture(scope="module")
+def graders() -> dict[str, Grader]:
+    made = {ex: Grader(Settings(exercise=ex)) for ex in {c[0] for c in CASES}}
+    yield made
+    for g in made.values():
+        g.close()
+
+
+@pytest.mark.parametrize(("exercise", "file", "two"), CASES, ids=IDS)
+def test_two_mistakes_are_both_named(
+    graders: dict[str, Grader], exercise: str, file: str, two: tuple[tuple[Any, str], ...]
+) -> None:
+    source = _edits(file, *(edit for edit, _ in two))
+    report = graders[exercise].grade(source=source.encode(), submission="two.frag").report
+    named = {d.id for d in report.diagnoses}
+    expected = {m for _, m in two}
+    assert named == expected, (
+        f"named {sorted(named)} (distances {[d.distance for d in report.diagnoses]}), "
+        f"expected {sorted(expected)}; failed {[c.id for c in report.checks if not c.passed]}"
+    )
+    hints = [d.hint for d in report.diagnoses]
+    assert len(set(hints)) == len(hints), "each mistake comes with its own fix"
+
+
+@pytest.mark.parametrize(("exercise", "file", "two"), CASES, ids=IDS)
+def test_each_mistake_alone_is_named_alone(
+    graders: dict[str, Grader], exercise: str, file: str, two: tuple[tuple[Any, str], ...]
+) -> None:
+    """A pair must not crowd out the one mistake a student made."""
+    for edit, mistake in two:
+        report = graders[exercise].grade(source=_edits(file, edit).encode(), submission="1.frag")
+        named = [d.id for d in report.report.diagnoses]
+        assert named[:1] == [mistake] and len(named) == 1, f"{mistake} alone: named {named}"
+
+
+def test_combine_applies_the_other_files_marked_change_only() -> None:
+    a = "x\n// MISTAKE: a\ny = 1;\nz\nw = 2;\n"
+    b = "x\ny = 0;\nz\n// MISTAKE: b\nw = 3;\n"
+    assert combine(a, b) == "x\n// MISTAKE: a\ny = 1;\nz\n// MISTAKE: b\nw = 3;\n"
+    assert combine(a, a.replace("y = 1", "y = 5")) is None, "no mark in the other file"
+    assert combine(a, "x\n// MISTAKE: c\ny = 7;\nz\nw = 2;\n") is None, "the same lines changed"
+
+
+@pytest.mark.parametrize("exercise", ["normal-mapping", "shadow-mapping"])
+def test_library_pairs_carry_both_changes(exercise: str) -> None:
+    ms = load_mistakes(exercise)
+    made = pairs(ms)
+    marked = [m for m in ms if MARK in m.source]
+    assert len(made) >= len(marked) * (len(marked) - 1) // 4, (
+        f"only {len(made)} of {len(marked) * (len(marked) - 1) // 2} pairs combine"
+    )
+    for p in made:
+        assert p.source.count(MARK) == 2, f"{p.id}: {p.source.count(MARK)} marks"
+
+
+def test_a_written_pair_with_a_bad_header_names_the_file(tmp_path: Path) -> None:
+    from dataclasses import replace
+
+    from grader.errors import ConfigError
+
+    m = load_mistakes("normal-mapping")
+    moved = tuple(replace(x, file=tmp_path / x.file.name) for x in m)
+    (tmp_path / "pairs").mkdir()
+    bad = tmp_path / "pairs" / "x.frag"
+    for header, says in (
+        ("// pair: tbn-transposed", "expected one line"),
+        ("// pair: tbn-transposed, no-such-mistake", "no known mistake 'no-such-mistake'"),
+    ):
+        bad.write_text(header + "\n#version 330 core\nvoid main() {}\n", encoding="utf-8")
+        with pytest.raises(ConfigError, match=says) as err:
+            pairs(moved)
+        assert str(bad) in str(err.value)

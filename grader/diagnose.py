@@ -35,6 +35,8 @@ MAX_NAMED = 3
 #: Two mistakes are named together when their pair is this much nearer than the nearest one
 #: alone (a second mistake that changes little of the picture is not worth naming).
 PAIR_NEARER = 0.7
+#: Pairs are compared among this many nearest single mistakes.
+PAIRS_OF = 5
 
 
 class Diagnoser:
@@ -64,6 +66,7 @@ class Diagnoser:
         cover = {p.name: renderer.render(analysis, p)[..., 3] > 0.5 for p in canonical}
         self.keys = [(v, p.name) for p in canonical for v in self.variants]
         self.names = list(sets)
+        self.index = {n: i for i, n in enumerate(self.names)}
         self.cover = np.stack([cover[k[1]] for k in self.keys])  # (renders, h, w)
         # weight of each covered pixel: 1 / (its render's covered pixels x renders x channels)
         per_render = np.maximum(self.cover.sum(axis=(1, 2)), 1) * len(self.keys) * 3
@@ -97,8 +100,10 @@ class Diagnoser:
             self.r.release_program(prog)
         return sets
 
-    def distances(self, prepared: Prepared) -> dict[str, float]:
-        """Mean absolute difference over covered pixels, per known set (mistakes, references)."""
+    def distances(self, prepared: Prepared, *, with_pairs: bool = True) -> dict[str, float]:
+        """Mean absolute difference over covered pixels, per known set (mistakes, references;
+        pairs only of the PAIRS_OF nearest mistakes: a pair's two mistakes each explain part
+        of the picture, so each is near on its own, and comparing all pairs took 0.3 s)."""
         prog = self.r.program(prepared.glsl)
         try:
             student = render_set(
@@ -114,8 +119,23 @@ class Diagnoser:
         finally:
             self.r.release_program(prog)
         mine = np.stack([metrics.finite(student[k])[..., :3] for k in self.keys])[self.cover]
-        dist = np.abs(self.stack - mine[None]).sum(axis=-1) @ self.weights
-        return {n: float(d) for n, d in zip(self.names, dist, strict=True)}
+        singles = [n for n in self.names if not n.startswith("pair:")]
+        dist = self._distances(mine, singles)
+        if with_pairs:
+            near = sorted((n for n in dist if not n.startswith("reference:")), key=dist.get)
+            close = set(near[:PAIRS_OF])
+            wanted = [
+                n for n in self.names if n.startswith("pair:") and set(n[5:].split("+")) <= close
+            ]
+            dist |= self._distances(mine, wanted)
+        return dist
+
+    def _distances(self, mine: np.ndarray, names: list[str]) -> dict[str, float]:
+        if not names:
+            return {}
+        rows = [self.index[n] for n in names]
+        dist = np.abs(self.stack[rows] - mine[None]).sum(axis=-1) @ self.weights
+        return {n: float(d) for n, d in zip(names, dist, strict=True)}
 
     def named(self, mistake_id: str, language: str) -> list[Diagnosis]:
         """One known mistake by name (the unchanged template is known without measuring)."""
@@ -140,7 +160,6 @@ class Diagnoser:
         return [
             _diagnosis(m, language, d, d_ref) for d, m in found if d <= NEAR_BEST * best + 1e-6
         ][:MAX_NAMED]
-
 
     def _pair(
         self,

@@ -122,7 +122,9 @@ class Diagnoser:
         singles = [n for n in self.names if not n.startswith("pair:")]
         dist = self._distances(mine, singles)
         if with_pairs:
-            near = sorted((n for n in dist if not n.startswith("reference:")), key=dist.get)
+            near = sorted(
+                (n for n in dist if not n.startswith("reference:")), key=lambda n: dist[n]
+            )
             close = set(near[:PAIRS_OF])
             wanted = [
                 n for n in self.names if n.startswith("pair:") and set(n[5:].split("+")) <= close

@@ -100,7 +100,7 @@ class Diagnoser:
             self.r.release_program(prog)
         return sets
 
-    def distances(self, prepared: Prepared, *, with_pairs: bool = True) -> dict[str, float]:
+    def distances(self, prepared: Prepared) -> dict[str, float]:
         """Mean absolute difference over covered pixels, per known set (mistakes, references;
         pairs only of the PAIRS_OF nearest mistakes: a pair's two mistakes each explain part
         of the picture, so each is near on its own, and comparing all pairs took 0.3 s)."""
@@ -121,16 +121,14 @@ class Diagnoser:
         mine = np.stack([metrics.finite(student[k])[..., :3] for k in self.keys])[self.cover]
         singles = [n for n in self.names if not n.startswith("pair:")]
         dist = self._distances(mine, singles)
-        if with_pairs:
-            near = sorted(
-                (n for n in dist if not n.startswith("reference:")), key=lambda n: dist[n]
-            )
-            close = set(near[:PAIRS_OF])
-            wanted = [
-                n for n in self.names if n.startswith("pair:") and set(n[5:].split("+")) <= close
-            ]
-            dist |= self._distances(mine, wanted)
-        return dist
+        near = sorted((n for n in singles if not n.startswith("reference:")), key=dist.__getitem__)
+        close = set(near[:PAIRS_OF])
+        wanted = [
+            f"pair:{p.id}"
+            for p in self.pairs
+            if {p.first.id, p.second.id} <= close and f"pair:{p.id}" in self.index
+        ]
+        return dist | self._distances(mine, wanted)
 
     def _distances(self, mine: np.ndarray, names: list[str]) -> dict[str, float]:
         if not names:

@@ -106,7 +106,10 @@ def load_sets(path: Path) -> dict[str, RenderSet] | None:
         return None
     sets: dict[str, RenderSet] = {}
     for key, a in data.items():
-        name, variant, pose = [*key.split("|"), "", ""][:3]
+        parts = key.split("|")
+        if len(parts) != 3:
+            return None  # not a file of ours
+        name, variant, pose = parts
         sets.setdefault(name, RenderSet())[(variant, pose)] = a
     return sets
 

@@ -64,8 +64,8 @@ def load_texture_image(spec: TextureSpec) -> np.ndarray:
 
 
 def mip_chain(img: np.ndarray, *, normals: bool = False) -> list[np.ndarray]:
-    """A texture's mip levels down to 1x1, each a 2x2 box filter of the one above (as GL's
-    generated mipmaps).
+    """A texture's mip levels down to 1x1, each a 2x2 box filter of the one above, rounded to
+    the nearest step (Mesa's generated levels came out about half a step brighter per level).
 
     ``normals``: each level's averaged normals are renormalised. A plain box-filtered level
     holds averages of unit normals, shorter than 1 where the relief bends; at the grading size

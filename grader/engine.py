@@ -204,6 +204,7 @@ class Grader:
             fixed.template,
             fixed.gbuffer,
             fixed=fixed.derived,
+            readings=fixed.readings,
         )
         try:
             results = run_checks(ev, self.rubric, language=sub.language)
@@ -217,6 +218,7 @@ class Grader:
             else:
                 notes = (RENDERS_LIKE_TEMPLATE,)
         timings["analysis"] = time.perf_counter() - t
+        notes += self._reading_notes(results)
         diagnoses: list[Diagnosis] = []
         failed = {c.id for c in results if not c.passed}
         if notes == (UNCHANGED,):
@@ -248,6 +250,18 @@ class Grader:
             timings={k: round(v, 4) for k, v in timings.items()},
         )
         return Graded(report, shots)
+
+    def _reading_notes(self, results: tuple[Any, ...]) -> tuple[str, ...]:
+        """What a passing check accepted as a correct reading of the handout (scene.yaml's
+        readings), each said once."""
+        used = {
+            str(c.metrics.get("reference", ""))
+            for c in results
+            if c.passed and c.id != "image_match"
+        }
+        return tuple(
+            rd.note for rd in self.scene.readings if any(u.endswith(f", {rd.title}") for u in used)
+        )
 
     def _template_tokens(self, language: str) -> list[str]:
         from grader.references import template_file

@@ -199,3 +199,58 @@ def rotation(deg: tuple[float, ...]) -> np.ndarray:
     m = np.identity(4)
     m[:3, :3] = rz @ ry @ rx
     return m
+
+
+def min_texture_lod(
+    mesh: Mesh, model: np.ndarray, view_proj: np.ndarray, eye: tuple[float, ...], size: int
+) -> float:
+    """The smallest mip level GL picks on the mesh's visible faces, for a texture one texel
+    wide per unit of uv (add log2 of the texture's width), in a ``size``-pixel square view.
+
+    GL's level is log2 of the larger screen derivative of the texel coordinate (rho). It is
+    evaluated through the projection's exact derivative on a grid of points over every
+    front-facing triangle, those in view only (a large face is clipped: its nearest visible
+    point need not be a vertex).
+    """
+    p = (mesh["position"].astype(np.float64) @ model[:3, :3].T + model[:3, 3]).reshape(-1, 3, 3)
+    uv = mesh["uv"].astype(np.float64).reshape(-1, 3, 2)
+    e1, e2 = p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]
+    d1, d2 = uv[:, 1] - uv[:, 0], uv[:, 2] - uv[:, 0]
+    front = np.einsum("ij,ij->i", np.cross(e1, e2), np.asarray(eye) - p[:, 0]) > 0
+    det = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]
+    keep = front & (np.abs(det) > 1e-12)
+    if not keep.any():
+        return float("inf")
+    e1, e2, d1, d2, det, p = e1[keep], e2[keep], d1[keep], d2[keep], det[keep], p[keep]
+    # world-space derivatives of the position along u and v: [e1 e2] = [dp/du dp/dv] [d1 d2]
+    dpu = (e1 * d2[:, 1:2] - e2 * d1[:, 1:2]) / det[:, None]
+    dpv = (e2 * d1[:, 0:1] - e1 * d2[:, 0:1]) / det[:, None]
+    n = _LOD_GRID
+    a, b = (x.ravel() for x in np.mgrid[0 : n + 1, 0 : n + 1] / n)
+    on = a + b <= 1.0
+    a, b = a[on], b[on]
+    pts = p[:, None, 0] + a[None, :, None] * e1[:, None] + b[None, :, None] * e2[:, None]
+    c = np.concatenate([pts, np.ones((*pts.shape[:2], 1))], axis=-1) @ view_proj.T  # clip
+    w = c[..., 3:4]
+    du = (dpu @ view_proj[:, :3].T)[:, None]
+    dv = (dpv @ view_proj[:, :3].T)[:, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ndc = c[..., :2] / w
+        inside = (w[..., 0] > 0) & (np.abs(ndc) <= 1.0).all(axis=-1)
+        if not inside.any():
+            return float("inf")
+        # screen pixels per unit of u and v: d(ndc)/du * size / 2
+        ju = (du[..., :2] * w - c[..., :2] * du[..., 3:4]) / w**2 * (size / 2.0)
+        jv = (dv[..., :2] * w - c[..., :2] * dv[..., 3:4]) / w**2 * (size / 2.0)
+    jac = np.stack([ju, jv], axis=-1)[inside]  # (points, 2 screen, 2 uv)
+    det_j = np.abs(np.linalg.det(jac))
+    jac = jac[det_j > 1e-12]
+    if not len(jac):
+        return float("inf")
+    inv = np.linalg.inv(jac)  # uv per pixel: the columns are d(uv)/dx and d(uv)/dy
+    rho = np.maximum(np.linalg.norm(inv[:, :, 0], axis=1), np.linalg.norm(inv[:, :, 1], axis=1))
+    return float(np.log2(rho.min()))
+
+
+#: Points per triangle edge where min_texture_lod evaluates the level.
+_LOD_GRID = 12

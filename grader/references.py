@@ -7,6 +7,7 @@ of compiling and rendering the references again.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -16,8 +17,9 @@ import numpy as np
 
 from grader import arraystore, paths
 from grader.checks import RenderSet
+from grader.errors import ConfigError
 from grader.render import Program, Renderer
-from grader.scene import Pose, Scene
+from grader.scene import Pose, Reading, Scene
 
 
 def reference_files(exercise: str) -> dict[str, Path]:
@@ -28,6 +30,25 @@ def reference_files(exercise: str) -> dict[str, Path]:
         name = f.stem[len(stem) :].strip("_") or "lab"
         found[name] = f
     return found
+
+
+READING_MARK = re.compile(r"^(\s*)(.*?)\s*//\s*reading\s+([\w-]+):\s*(.*?)\s*$")
+
+
+def reading_source(text: str, reading: str, *, file: Path) -> str:
+    """A reference's source as a reading sees it: each line marked
+    ``<code>  // reading <name>: <other code>`` holds <other code> instead."""
+    out, found = [], False
+    for line in text.splitlines():
+        m = READING_MARK.match(line)
+        if m and m.group(3) == reading:
+            out.append(m.group(1) + m.group(4))
+            found = True
+        else:
+            out.append(line)
+    if not found:
+        raise ConfigError(f"{file}: no line is marked '// reading {reading}: <code>'")
+    return "\n".join(out) + "\n"
 
 
 def template_file(exercise: str) -> Path:
@@ -44,6 +65,7 @@ def render_set(
     variants: tuple[str, ...] | None = None,
     stress: bool = True,
     samplers: dict[str, Any] | None = None,
+    texture_filter: str = "",
 ) -> RenderSet:
     """One shader at every (variant, pose) the checks look at: the one render loop."""
     jobs = [(pose, variants or tuple(scene.variants)) for pose in canonical]
@@ -59,6 +81,7 @@ def render_set(
                 d3d=d3d,
                 shadow_map=scene.shadow_maps.get(v, "scene"),
                 samplers=samplers,
+                texture_filter=texture_filter,
             )
     return out
 
@@ -69,6 +92,8 @@ class Fixed:
 
     refs: dict[str, RenderSet]
     template: RenderSet
+    #: the references as each correct reading renders them, by name ("blinn" + reading)
+    readings: dict[str, RenderSet]
     gbuffer: dict[str, np.ndarray]  # pose name -> analysis.frag output
     #: values the checks derive from the above (masks, reference shading), kept across students
     derived: dict[tuple[Any, ...], Any] = field(default_factory=dict)
@@ -86,6 +111,17 @@ def make_fixed(
             prog = r.own_program(f)
             sets[f"reference:{name}"] = render_set(r, prog, scene, canonical)
             r.release_program(prog)
+            for reading in scene.readings:
+                text = f.read_text(encoding="utf-8")
+                prog = (
+                    r.own_program(f, text=reading_source(text, reading.name, file=f))
+                    if reading.edit
+                    else r.own_program(f)
+                )
+                sets[f"reading:{reading_name(name, reading)}"] = render_set(
+                    r, prog, scene, canonical, texture_filter=reading.filter
+                )
+                r.release_program(prog)
         prog = r.own_program(template_file(exercise))
         sets["template"] = render_set(r, prog, scene, canonical)
         r.release_program(prog)
@@ -95,8 +131,15 @@ def make_fixed(
     return Fixed(
         refs={k.split(":", 1)[1]: v for k, v in sets.items() if k.startswith("reference:")},
         template=sets["template"],
+        readings={k.split(":", 1)[1]: v for k, v in sets.items() if k.startswith("reading:")},
         gbuffer={pose: img for (_, pose), img in sets["gbuffer"].items()},
     )
+
+
+def reading_name(reference: str, reading: Reading) -> str:
+    """How messages name a reference under a reading: "blinn, the decoded normal not
+    re-normalised"."""
+    return f"{reference}, {reading.title}"
 
 
 def load_sets(path: Path) -> dict[str, RenderSet] | None:

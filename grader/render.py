@@ -113,6 +113,28 @@ def texture_levels(spec: TextureSpec, *, normals: bool) -> list[np.ndarray]:
     return levels
 
 
+#: How far below one texel per pixel the nearest canonical view may go (in mip levels): the
+#: nearest texels then span at most 2**0.5 pixels.
+MAGNIFY_AT_MOST = 0.5
+
+
+def base_level(levels: list[np.ndarray], lod: float) -> int:
+    """The mip level to upload as level 0: the one the nearest canonical view reads.
+
+    At the grading size a 512-texel map covers a face a few dozen pixels wide (mip level 3),
+    so lookups that are all correct gave different images: texture() read level 3,
+    textureLod(..., 0) and texelFetch level 0 (aliasing noise), and a decoded normal that is
+    not re-normalised came out short where trilinear filtering blended the levels. Uploading
+    the chain from the level seen (about one texel per pixel) makes every lookup read the same
+    texels; oblique faces still get the smaller levels below it.
+    """
+    width = levels[0].shape[1]
+    if not np.isfinite(lod):
+        return 0
+    level = int(np.floor(lod + np.log2(width) + MAGNIFY_AT_MOST))
+    return max(0, min(level, len(levels) - 1))
+
+
 def build_mesh(params: dict[str, Any]) -> geometry.Mesh:
     kind = params["kind"]
     if kind == "cube":
@@ -142,6 +164,11 @@ class Renderer:
         self._flat_maps: dict[str, Any] = {}
         self._view_proj: dict[str, np.ndarray] = {}
         self._samplers: dict[tuple[str, str], Any] = {}
+        #: the width each texture is uploaded at (see base_level)
+        self.texture_sizes: dict[str, int] = {}
+        self._image_textures: list[Any] = []
+        #: texture names read without mip filtering, also under an HLSL sampler_state
+        self._unfiltered = {"shadowMap"}
         needed = {ATTRIBUTES[a] for a in ATTRIBUTES if a in scene.vertex_shader}
         for obj in scene.objects:
             mesh = build_mesh(obj.mesh)
@@ -151,13 +178,28 @@ class Renderer:
                 if k in needed
             }
             textures = {}
+            model = geometry.rotation(obj.rotation)
+            # image textures start at the level seen (base_level); the procedural checkers
+            # are squares of 16 texels whose levels all look alike until a square is subpixel
+            files = any(spec.file is not None for spec in obj.textures.values())
+            lod = self._nearest_lod(mesh, model) if files else float("inf")
             for name, spec in obj.textures.items():
                 levels = texture_levels(spec, normals=name == "normalMap")
-                tex = self.res.add(gl.mipmapped_texture(ctx, levels))
-                tex.filter = (ctx.LINEAR_MIPMAP_LINEAR, ctx.LINEAR)
+                base = base_level(levels, lod) if spec.file is not None else 0
+                self.texture_sizes[f"{obj.name}.{name}"] = levels[base].shape[1]
+                tex = self.res.add(gl.mipmapped_texture(ctx, levels[base:]))
+                # image textures: bilinear on the level seen, so that texture(),
+                # textureLod(.., 0) and textureGrad read the same texels (base_level)
+                tex.filter = (
+                    (ctx.LINEAR, ctx.LINEAR)
+                    if spec.file is not None
+                    else (ctx.LINEAR_MIPMAP_LINEAR, ctx.LINEAR)
+                )
+                if spec.file is not None:
+                    self._image_textures.append(tex)
+                    self._unfiltered.add(name)
                 tex.repeat_x = tex.repeat_y = True
                 textures[name] = tex
-            model = geometry.rotation(obj.rotation)
             self.objects.append(
                 {
                     "name": obj.name,
@@ -175,6 +217,18 @@ class Renderer:
             assert scene.light is not None
             n = scene.light.shadow_map_size
             self._depth_target = self.res.add(gl.FloatTarget(ctx, (n, n), components=1))
+
+    def _nearest_lod(self, mesh: geometry.Mesh, model: np.ndarray) -> float:
+        """The smallest mip level (of a one-texel-per-uv texture) any canonical pose shows."""
+        proj = geometry.perspective(
+            self.scene.camera.fov, 1.0, self.scene.camera.near, self.scene.camera.far
+        )
+        return min(
+            geometry.min_texture_lod(
+                mesh, model, proj @ geometry.look_at(p.eye, p.target), p.eye, self.size
+            )
+            for p in self.scene.select("canonical")
+        )
 
     # -- programs ---------------------------------------------------------------------------
 
@@ -195,11 +249,14 @@ class Renderer:
             self._analysis = self.res.add(self.own_program(self.scene.folder / "analysis.frag"))
         return self._analysis
 
-    def own_program(self, fragment: Path, *, vertex: Path | None = None) -> Program:
-        """A program from the grader's own files: failing to build it is our error (exit 2)."""
+    def own_program(
+        self, fragment: Path, *, vertex: Path | None = None, text: str | None = None
+    ) -> Program:
+        """A program from the grader's own files (``text``: the fragment file as changed by
+        us): failing to build it is our error (exit 2)."""
         try:
             return self.program(
-                fragment.read_text(encoding="utf-8"),
+                fragment.read_text(encoding="utf-8") if text is None else text,
                 vertex=vertex.read_text(encoding="utf-8") if vertex else None,
             )
         except ShaderBuildError as exc:
@@ -305,12 +362,14 @@ class Renderer:
         d3d: bool = False,
         shadow_map: str = "scene",
         samplers: dict[str, Any] | None = None,
+        texture_filter: str = "",
     ) -> np.ndarray:
         """One float image (H, W, 4), top row first, of ``prog`` at ``pose``.
 
         ``shadow_map``: "scene" binds the pose's depth map; "empty" and "occluded" a flat map
         (FLAT_MAPS) under which a correct test shadows nothing / everything.
         ``samplers`` maps texture names to an HLSL submission's sampler states (filter, address).
+        ``texture_filter="nearest"`` reads the image textures unfiltered, as texelFetch does.
         """
         scene, ctx = self.scene, self.ctx
         uniforms = pose_uniforms(scene, pose)
@@ -341,11 +400,16 @@ class Renderer:
         for name, unit in TEXTURE_UNITS.items():
             self._set(prog, name, unit)
         bound = [
-            self._sampler(state, mipmaps=name != "shadowMap").use(location=TEXTURE_UNITS[name])
+            self._sampler(state, mipmaps=name not in self._unfiltered).use(
+                location=TEXTURE_UNITS[name]
+            )
             or TEXTURE_UNITS[name]
             for name, state in (samplers or {}).items()
             if name in TEXTURE_UNITS
         ]
+        if texture_filter == "nearest":
+            for tex in self._image_textures:
+                tex.filter = (ctx.NEAREST, ctx.NEAREST)
         try:
             for obj in self.objects:
                 self._set(prog, "model", obj["model"])
@@ -355,13 +419,17 @@ class Renderer:
         finally:
             for unit in bound:
                 self._sampler_clear(unit)
+            if texture_filter == "nearest":
+                for tex in self._image_textures:
+                    tex.filter = (ctx.LINEAR, ctx.LINEAR)
         return self.target.read()
 
     def _sampler(self, state: Any, *, mipmaps: bool = True) -> Any:
         """A GL sampler object for an HLSL sampler_state (filter and address mode), cached.
 
         A texture without mip levels (the shadow map) gets the min/mag part only: with a mipmap
-        filter GL would treat it as incomplete and read 0, where Direct3D samples level 0.
+        filter GL would treat it as incomplete and read 0, where Direct3D samples level 0. So
+        do the image textures, read at the level seen (base_level), as a GLSL texture() is.
         """
         filt_name = state.filter if mipmaps or state.filter != "mipmap" else "linear"
         key = (filt_name, state.address)

@@ -69,6 +69,18 @@ class Pose:
 
 
 @dataclass(frozen=True)
+class Reading:
+    """A correct reading of the handout that renders differently from the references: every
+    reference is rendered again with its change (see references.reading_source)."""
+
+    name: str
+    title: str  # how a message names it: "the decoded normal not re-normalised"
+    note: str  # told the student whose code a check accepted under this reading
+    edit: bool  # swap the reference files' lines marked ``// reading <name>: <code>``
+    filter: str  # "nearest": image textures read without filtering (texelFetch); else ""
+
+
+@dataclass(frozen=True)
 class Scene:
     exercise: str
     title: str
@@ -85,6 +97,7 @@ class Scene:
     stress_variants: tuple[str, ...]
     shadow_maps: dict[str, str]  # variant -> "empty" / "occluded" flat shadow map (else "scene")
     digest: str
+    readings: tuple[Reading, ...] = ()
 
     def select(self, which: str) -> tuple[Pose, ...]:
         """Poses by set name: canonical, stress or all."""
@@ -215,6 +228,30 @@ def _poses(node: Node, exercise: str) -> tuple[Pose, ...]:
     return tuple(out)
 
 
+READING_FILTERS = ("", "nearest")
+
+
+def _readings(node: Node) -> tuple[Reading, ...]:
+    out = []
+    for name in list(node.data):
+        sub = node.node(name)
+        reading = Reading(
+            name=name,
+            title=sub.text("title"),
+            note=sub.text("note"),
+            edit=sub.flag("edit", False),
+            filter=sub.choice("filter", READING_FILTERS) if sub.has("filter") else "",
+        )
+        if "|" in reading.title or ", " in reading.title:
+            raise sub.error("title", "no '|' or ', ' (they separate names in the caches)")
+        if reading.edit == bool(reading.filter):
+            raise sub.error("edit", "a reading either edits the references or sets a filter")
+        sub.done()
+        out.append(reading)
+    node.done()
+    return tuple(out)
+
+
 def _digest(folder: Path) -> str:
     h = hashlib.sha256()
     for f in sorted(folder.rglob("*")):
@@ -299,6 +336,7 @@ def load_scene(exercise: str, *, root: Path | None = None) -> Scene:
         stress_variants=stress_variants,
         shadow_maps=flat,
         digest=_digest(folder),
+        readings=_readings(doc.node("readings")) if doc.has("readings") else (),
     )
     doc.done()
     return scene

@@ -21,7 +21,8 @@ out vec4 fragColor;
 void main() {
     vec3 albedo = texture(diffuseMap, uv).rgb;
     mat3 tbn = mat3(normalize(worldTangent), normalize(worldBitangent), normalize(worldNormal));
-    vec3 n = normalize(tbn * (texture(normalMap, uv).rgb * 2.0 - 1.0));
+    // the handout asks only to scale the decoded normal to [-1, 1]; normalising is optional
+    vec3 n = normalize(tbn * (texture(normalMap, uv).rgb * 2.0 - 1.0));  // reading raw-normal: vec3 n = tbn * (texture(normalMap, uv).rgb * 2.0 - 1.0);
     vec3 l = normalize(lightPos - worldPos);
     vec3 v = normalize(eyePos - worldPos);
     vec3 h = normalize(l + v);

@@ -16,7 +16,8 @@ out vec4 fragColor;
 
 void main() {
     vec3 albedo = texture(diffuseMap, uv).rgb;
-    vec3 n = normalize(texture(normalMap, uv).rgb * 2.0 - 1.0);
+    // the handout asks only to scale the decoded normal to [-1, 1]; normalising is optional
+    vec3 n = normalize(texture(normalMap, uv).rgb * 2.0 - 1.0);  // reading raw-normal: vec3 n = texture(normalMap, uv).rgb * 2.0 - 1.0;
     vec3 l = normalize(lightDirTS);
     vec3 v = normalize(viewDirTS);
     vec3 r = reflect(-l, n);

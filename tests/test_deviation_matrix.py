@@ -44,7 +44,7 @@ def _edit(file: str, old: str, new: str, count: int = 1) -> str:
     return out
 
 
-NM, SM = "normal_mapping_blinn.frag", "shadow_mapping.frag"
+NM, PH, SM = "normal_mapping_blinn.frag", "normal_mapping_phong.frag", "shadow_mapping.frag"
 CLASSES = [
     Deviation(
         "literal diffuse weight",
@@ -77,6 +77,33 @@ CLASSES = [
             NM,
             r"normalize\(tbn \* \(texture\(normalMap, uv\)\.rgb \* 2\.0 - 1\.0\)\)",
             "tbn * (texture(normalMap, uv).rgb * 2.0 - 1.0)",
+        ),
+        frozenset(),
+    ),
+    Deviation(
+        "decoded normal not renormalised, Phong in tangent space",
+        "normal-mapping",
+        _edit(
+            PH,
+            r"normalize\(texture\(normalMap, uv\)\.rgb \* 2\.0 - 1\.0\)",
+            "texture(normalMap, uv).rgb * 2.0 - 1.0",
+        ),
+        frozenset(),
+    ),
+    Deviation(
+        "both maps read with textureLod(.., 0)",
+        "normal-mapping",
+        _edit(NM, r"texture\((diffuseMap|normalMap), uv\)", r"textureLod(\1, uv, 0.0)", count=0),
+        frozenset(),
+    ),
+    Deviation(
+        "both maps read with texelFetch",
+        "normal-mapping",
+        _edit(
+            NM,
+            r"texture\((diffuseMap|normalMap), uv\)",
+            r"texelFetch(\1, ivec2(fract(uv) * vec2(textureSize(\1, 0))), 0)",
+            count=0,
         ),
         frozenset(),
     ),
@@ -124,16 +151,6 @@ MISTAKES = [
 #: (specular_view_dependent) both follow the view vector and the reflection: a mistake in one
 #: fails the other on its own as well; the diagnosis names the right one.
 KNOWN = {
-    (
-        "normal-mapping",
-        "decoded normal not renormalised (the handout asks only to scale to [-1, 1])",
-    ): (
-        "normal_map passes (renormalised mip levels), but linear filtering between texels still "
-        "shortens the normals at the bricks' bevels and the specular check's shininess-48 setting "
-        "amplifies it (shape error 0.36)"
-    ),
-    ("normal-mapping", "mistake eye-at-origin"): "v from the cube's centre leaves no highlight: "
-    "specular fails on its own ('no highlight'), the diagnosis names eye-at-origin",
     ("normal-mapping", "mistake reflect-sign"): "the mirrored highlight also moves wrongly: "
     "specular_view_dependent fails on its own",
     ("normal-mapping", "mistake view-vector-constant"): "a constant view vector also gives "

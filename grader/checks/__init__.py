@@ -74,6 +74,12 @@ class Evidence:
     #: student-independent values (masks, reference shading, ...), kept by the Grader across
     #: submissions: reference renders do not change between students
     fixed: dict[tuple[Any, ...], Any] = field(default_factory=dict)
+    #: the references under each correct reading of the handout (scene.yaml's readings)
+    readings: dict[str, RenderSet] = field(default_factory=dict)
+
+    def reference(self, name: str) -> RenderSet:
+        """A reference or a reading by name."""
+        return self.refs[name] if name in self.refs else self.readings[name]
 
     def once(self, key: tuple[Any, ...], make: Any) -> Any:
         """``make()`` computed once per Grader for a student-independent ``key``."""
@@ -107,24 +113,33 @@ class Measure:
     vacuous: bool = False
 
 
-def closest_reference(ev: Evidence, variant: str = "full") -> str:
-    """The reference whose renders are nearest the student's (mean absolute difference)."""
+def reference_phrase(name: str) -> str:
+    """How a message names a reference or a reading: "the blinn reference", "the blinn
+    reference with the decoded normal not re-normalised"."""
+    ref, _, reading = name.partition(", ")
+    return f"the {ref} reference with {reading}" if reading else f"the {ref} reference"
+
+
+def closest_reference(ev: Evidence, variant: str = "full", *, readings: bool = False) -> str:
+    """The reference (or with ``readings``, also reading) whose renders are nearest the
+    student's (mean absolute difference)."""
     from grader import metrics
 
-    key = ("closest", variant)
+    key = ("closest", variant, readings)
     if key not in ev.cache:
+        names = [*ev.refs, *(ev.readings if readings else ())]
 
         def err(name: str) -> float:
             return float(
                 np.mean(
                     [
                         metrics.abs_diff(
-                            ev.student.at(variant, p), ev.refs[name].at(variant, p)
+                            ev.student.at(variant, p), ev.reference(name).at(variant, p)
                         ).mean()
                         for p in ev.canonical
                     ]
                 )
             )
 
-        ev.cache[key] = min(ev.refs, key=err) if len(ev.refs) > 1 else next(iter(ev.refs))
+        ev.cache[key] = min(names, key=err) if len(names) > 1 else names[0]
     return str(ev.cache[key])

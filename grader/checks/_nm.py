@@ -86,7 +86,7 @@ def bases(ev: Evidence, ref_name: str, variant: str, pose: Pose) -> dict[str, np
     of the variant's own kSpecular/shininess/light (specular2 has others)."""
 
     def make() -> dict[str, np.ndarray]:
-        ref = ev.refs[ref_name]
+        ref = ev.reference(ref_name)
         cov = ev.covered(pose)
 
         def px(img: np.ndarray) -> np.ndarray:

@@ -2,7 +2,8 @@
 
 Luminance SSIM (Wang et al.) with data_range 1 on the clamped linear colour; the best reference
 (the one with the smallest mean absolute difference) is taken, so Phong and Blinn-Phong
-solutions are each compared with their own model.
+solutions are each compared with their own model, and correct readings of the handout (an
+un-normalised decoded normal, texelFetch) with the reference so read.
 """
 
 from __future__ import annotations
@@ -10,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from grader import metrics
-from grader.checks import Evidence, Measure, closest_reference
+from grader.checks import Evidence, Measure, closest_reference, reference_phrase
 
 HIGHER_IS_BETTER = True
 PARAMS: dict[str, float] = {}
@@ -19,14 +20,17 @@ HINT = "Run with --html report.html and compare your renders with the reference 
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
-    best = closest_reference(ev)
+    best = closest_reference(ev, readings=True)
     mine = np.stack(
         [np.clip(metrics.luminance(ev.student.at("full", p)), 0, 1) for p in ev.canonical]
     )
     theirs = ev.once(
         ("luma", best),
         lambda: np.stack(
-            [np.clip(metrics.luminance(ev.refs[best].at("full", p)), 0, 1) for p in ev.canonical]
+            [
+                np.clip(metrics.luminance(ev.reference(best).at("full", p)), 0, 1)
+                for p in ev.canonical
+            ]
         ),
     )
     scores = [float(v) for v in metrics.ssim_many(mine, theirs)]  # all poses in one pass
@@ -34,7 +38,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     value = float(np.mean(scores))
     return Measure(
         value,
-        f"mean SSIM {value:.3f} to the {best} reference over {len(scores)} poses "
+        f"mean SSIM {value:.3f} to {reference_phrase(best)} over {len(scores)} poses "
         f"(lowest {scores[worst]:.3f} at {ev.canonical[worst].name})",
         {
             "reference": best,

@@ -42,13 +42,11 @@ KEEP = 0.9
 RELIEF_HIGHLIGHT = 0.01
 
 
-def _residual(ev: Evidence, renders: RenderSet, pose: Pose) -> float:
-    """Mean absolute colour the fit leaves over, at the relief's scale, highlights left out.
-
-    One reference suffices: the models differ only in the highlight, whose pixels are left
-    out (a specular term left in with a constant is the specular check's business)."""
+def _residual(ev: Evidence, renders: RenderSet, pose: Pose, model: str) -> float:
+    """Mean absolute colour the fit to ``model`` leaves over, at the relief's scale,
+    highlights left out."""
     cov = ev.covered(pose)
-    _, obs, fitted = _nm.fit(ev, renders, "diffuse", pose, next(iter(ev.refs)))
+    _, obs, fitted = _nm.fit(ev, renders, "diffuse", pose, model)
     if not len(obs):
         return 0.0
     res = np.zeros(cov.shape, np.float32)
@@ -62,18 +60,37 @@ def _residual(ev: Evidence, renders: RenderSet, pose: Pose) -> float:
     return float(kept.mean())
 
 
+def _models(ev: Evidence) -> list[str]:
+    """One reference suffices: the models differ only in the highlight, whose pixels are left
+    out (a specular term left in with a constant is the specular check's business); its
+    readings count too (texelFetch shades each texel flat)."""
+    first = next(iter(ev.refs))
+    return [first, *(n for n in ev.readings if n.startswith(f"{first}, "))]
+
+
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
-    err_s = err_t = 0.0
-    per_pose = {}
+    first = next(iter(ev.refs))
+    err_t, per_template = 0.0, {}
     for pose in ev.canonical:
-        es = _residual(ev, ev.student, pose)
         et = float(
             ev.once(
-                ("nm_template_residual", pose.name), lambda p=pose: _residual(ev, ev.template, p)
+                ("nm_template_residual", pose.name),
+                lambda p=pose: _residual(ev, ev.template, p, first),
             )
         )
-        err_s, err_t = err_s + es, err_t + et
-        per_pose[pose.name] = round(metrics.ratio(es, et), 3)
+        err_t += et
+        per_template[pose.name] = et
+    best: dict[str, float] | None = None
+    model_used = first
+    for model in _models(ev):
+        errs = {pose.name: _residual(ev, ev.student, pose, model) for pose in ev.canonical}
+        if best is None or sum(errs.values()) < sum(best.values()):
+            best, model_used = errs, model
+        if metrics.ratio(sum(errs.values()), err_t) <= 0.5 * params["pass"]:
+            break  # clearly the reference's shading: the readings cannot do better enough
+    assert best is not None
+    err_s = sum(best.values())
+    per_pose = {n: round(metrics.ratio(e, per_template[n]), 3) for n, e in best.items()}
     value = metrics.ratio(err_s, err_t)
     if value <= params["pass"]:
         msg = f"diffuse shading matches the reference (error {value:.3f} of the template's)"
@@ -85,5 +102,11 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     else:
         msg = f"diffuse shading differs from the reference: error {value:.2f} of the template's"
     return Measure(
-        value, msg, {"per_pose": per_pose, "mean_residual": round(err_s / len(ev.canonical), 5)}
+        value,
+        msg,
+        {
+            "reference": model_used,
+            "per_pose": per_pose,
+            "mean_residual": round(err_s / len(ev.canonical), 5),
+        },
     )

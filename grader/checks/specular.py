@@ -9,7 +9,8 @@ of kAmbient or kDiffuse) is absorbed and does not read as a wrong highlight. The
   ungated term are accepted, per pixel whichever is closer;
 - strength: the fitted weight of the reference's highlight, per channel, must be 1 in both
   settings; a constant kSpecular, shininess or light colour of the student's own shows there.
-The better of the two reference models (Phong, Blinn-Phong) counts.
+The better of the two reference models (Phong, Blinn-Phong) counts, or where neither passes,
+the best of them under the scene's correct readings (an un-normalised normal, texelFetch).
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from grader import metrics
-from grader.checks import Evidence, Measure, _nm
+from grader.checks import Evidence, Measure, _nm, reference_phrase
 from grader.scene import Pose
 
 HIGHER_IS_BETTER = False
@@ -90,13 +91,16 @@ def _strength(r: dict[str, float], variant: str) -> float:
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
-    results = {name: _model(ev, name) for name in ev.refs}
-
     def score(r: dict[str, float]) -> float:
         shape = max(r[v] for v in (*VARIANTS, *(f"{v}_unlit" for v in VARIANTS)))
         strength = max(_strength(r, v) for v in VARIANTS)
         return max(shape, STRENGTH_WEIGHT * strength)
 
+    results = {name: _model(ev, name) for name in ev.refs}
+    if min(score(r) for r in results.values()) > params["pass"]:
+        # pow(.., shininess) magnifies a normal 1 % short into a highlight 40 % weaker: code
+        # that reads the handout so (an un-normalised normal, texelFetch) is judged as read
+        results |= {name: _model(ev, name) for name in ev.readings}
     best = min(results, key=lambda n: score(results[n]))
     r = results[best]
     value = score(r)
@@ -109,7 +113,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     # (a normal that is not decoded can also leave no highlight at all)
     needs = ("normal_map",)
     if value <= params["pass"]:
-        msg = f"specular term matches the {best} reference (error {value:.3f})"
+        msg = f"specular term matches {reference_phrase(best)} (error {value:.3f})"
     elif not found:
         msg = "no specular highlight found (its fitted strength is below 10 % of the reference's)"
     elif unlit > params["pass"] and unlit >= max(r["specular"], r["specular2"]):

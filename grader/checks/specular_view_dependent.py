@@ -13,7 +13,7 @@ import itertools
 import numpy as np
 
 from grader import metrics
-from grader.checks import Evidence, Measure, RenderSet, _nm
+from grader.checks import Evidence, Measure, RenderSet, _nm, reference_phrase
 from grader.scene import Pose
 
 HIGHER_IS_BETTER = False
@@ -25,14 +25,16 @@ HINT = (
 )
 
 
-def _centroid(ev: Evidence, renders: RenderSet, pose: Pose) -> np.ndarray | None:
+def _centroid(
+    ev: Evidence, renders: RenderSet, pose: Pose, models: tuple[str, ...] = ()
+) -> np.ndarray | None:
     """The highlight's centre on the surface. For the student, their specular-only render less
     the ambient and diffuse light the fit finds in it (constants in place of kAmbient or
-    kDiffuse), so that only the highlight weighs."""
+    kDiffuse) as fitted with the nearest of ``models``, so that only the highlight weighs."""
     cov = ev.covered(pose)
     spec_px = metrics.finite(renders.at("specular", pose))[..., :3][cov]
     if renders is ev.student:
-        fits = {n: _nm.fit(ev, renders, "specular", pose, n, ("A", "D", "S")) for n in ev.refs}
+        fits = {n: _nm.fit(ev, renders, "specular", pose, n, ("A", "D", "S")) for n in models}
         name = min(fits, key=lambda n: float(np.abs(fits[n][1] - fits[n][2]).mean()))
         coef, obs, _ = fits[name]
         b = _nm.bases(ev, name, "specular", pose)
@@ -43,21 +45,16 @@ def _centroid(ev: Evidence, renders: RenderSet, pose: Pose) -> np.ndarray | None
     return metrics.weighted_centroid(ev.gbuffer[pose.name][..., :3], weights)
 
 
-def measure(ev: Evidence, params: dict[str, float]) -> Measure:
-    groups: dict[tuple[float, ...], list[Pose]] = {}
-    for pose in ev.canonical:
-        groups.setdefault(pose.light, []).append(pose)
-    student = {p.name: _centroid(ev, ev.student, p) for p in ev.canonical}
+def _motion(
+    ev: Evidence, groups: dict[tuple[float, ...], list[Pose]], models: tuple[str, ...]
+) -> tuple[dict[str, tuple[float, float]], list[str]]:
+    """Per model: how far the student's highlight motion is from its (relative error) and its
+    own motion; and the poses where the student shows no highlight."""
+    student = {p.name: _centroid(ev, ev.student, p, models) for p in ev.canonical}
     missing = [n for n, c in student.items() if c is None]
-    if missing:
-        return Measure(
-            1e6,
-            f"no highlight at {len(missing)} of {len(student)} poses (e.g. {missing[0]})",
-            {"missing": missing},
-            needs=("specular",),
-        )
     results = {}
-    for name, ref in ev.refs.items():
+    for name in models:
+        ref = ev.reference(name)
         err = motion = 0.0
         for poses in groups.values():
             rc = {
@@ -68,17 +65,37 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             }
             for a, b in itertools.combinations(poses, 2):
                 ra, rb = rc[a.name], rc[b.name]
-                if ra is None or rb is None:
+                sa, sb = student[a.name], student[b.name]
+                if ra is None or rb is None or sa is None or sb is None:
                     continue
                 m_ref = ra - rb
-                m_stu = student[a.name] - student[b.name]  # type: ignore[operator]
-                err += float(np.linalg.norm(m_stu - m_ref))
+                err += float(np.linalg.norm((sa - sb) - m_ref))
                 motion += float(np.linalg.norm(m_ref))
         results[name] = (metrics.ratio(err, motion), motion)
+    return results, missing
+
+
+def measure(ev: Evidence, params: dict[str, float]) -> Measure:
+    groups: dict[tuple[float, ...], list[Pose]] = {}
+    for pose in ev.canonical:
+        groups.setdefault(pose.light, []).append(pose)
+    results, missing = _motion(ev, groups, tuple(ev.refs))
+    if missing:
+        return Measure(
+            1e6,
+            f"no highlight at {len(missing)} of {len(ev.canonical)} poses (e.g. {missing[0]})",
+            {"missing": missing},
+            needs=("specular",),
+        )
+    if min(v for v, _ in results.values()) > params["pass"] and ev.readings:
+        # an un-normalised normal or texelFetch moves the highlight's centre a little
+        results, _ = _motion(ev, groups, (*ev.refs, *ev.readings))
     best = min(results, key=lambda n: results[n][0])
     value, motion = results[best]
     if value <= params["pass"]:
-        msg = f"the highlight moves with the camera like the {best} reference's (error {value:.2f})"
+        msg = (
+            f"the highlight moves with the camera like {reference_phrase(best)} (error {value:.2f})"
+        )
     else:
         msg = (
             f"the highlight does not move with the camera as it should: its motion differs from "

@@ -32,6 +32,28 @@ variants:
   specular2: {kAmbient: 0.0, kDiffuse: 0.0, kSpecular: 0.35, shininess: 48.0, lightColor: [0.35, 0.75, 1.0]}
 stress_variants: [full, specular]
 
+# Correct code that renders differently from the references. Each reading is every reference
+# rendered again with one change, and the checks whose measure it changes (specular,
+# specular_view_dependent, image_match) accept it where no reference passes:
+# - edit: the reference files' lines marked `// reading <name>: <code>` hold <code> instead;
+# - filter: nearest reads the texture files without filtering, as texelFetch does.
+# Any other lookup (texture, textureLod(.., 0), textureGrad) reads the same texels: the
+# textures are uploaded from the level the canonical views need (render.base_level).
+readings:
+  raw-normal:
+    title: the decoded normal not re-normalised   # the handout asks only to scale it (4.1)
+    note: >-
+      Your decoded normal is not re-normalised. The handout asks only to scale it to [-1, 1],
+      so it was graded that way; normalize() after decoding makes the highlight exact where
+      the texture is filtered.
+    edit: true
+  unfiltered:
+    title: texels read without filtering (texelFetch)
+    note: >-
+      Your shader reads the textures without filtering (texelFetch or a nearest lookup), which
+      was accepted; texture() gives smoother shading.
+    filter: nearest
+
 camera: {fov: 38.0, near: 0.1, far: 50.0, target: [0.0, 0.0, 0.0]}
 
 poses:

@@ -1,8 +1,8 @@
 // mistake: eye-at-origin
-// title: The view vector assumes the camera is at the origin, so the highlight ignores the camera position
+// title: The view vector assumes the camera is at the origin (as in eye space), so it points into the cube and the highlight disappears
 // hint: Positions here are in world space, not eye space, so the camera is not at (0, 0, 0). Use "vec3 v = normalize(eyePos - worldPos);".
 // hint_hlsl: Positions here are in world space, not eye space, so the camera is not at (0, 0, 0). Use "float3 v = normalize(eyePos - worldPos);" with worldPos your TEXCOORD0 input.
-// checks: specular_view_dependent
+// checks: specular
 #version 330 core
 
 in vec3 worldPos;

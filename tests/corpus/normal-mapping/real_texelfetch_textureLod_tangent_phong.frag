@@ -1,9 +1,8 @@
 // expect: pass
-// known: texelFetch / textureLod(.., 0) alias at the 96 px grading size against the mip-mapped references (texture minification, issue 10 item 10, is open)
 // fails-exactly:
 // diagnosis: none
 // source: the integer-texel lookup idiom of G-Truc's OpenGL samples, data/330/multisample-near.frag (github.com/Groovounet/ogl-samples: "ivec2 Texcoord = ivec2(textureSize(Diffuse) * Vert.Texcoord); Color = texelFetch(Diffuse, Texcoord, 0);"), used for the normal map with Diffuse->normalMap, Vert.Texcoord->uv (textureSize(normalMap, 0) for a sampler2D), and textureLod(diffuseMap, uv, 0.0) for the colour, in the tangent-space Phong solution of reference_shaders/normal_mapping_phong.frag
-// note: texelFetch / textureLod(.., 0) lookups: no filtering and no mip levels (the grader's textures are mip-mapped and linear), otherwise a correct tangent-space Phong solution; the handout does not ask for filtering
+// note: texelFetch / textureLod(.., 0) lookups: no filtering and no mip levels (the grader reads the textures from the level the views need, so textureLod(.., 0) reads what texture() reads, and texelFetch is accepted as the unfiltered reading), otherwise a correct tangent-space Phong solution; the handout does not ask for filtering
 #version 330 core
 
 in vec2 uv;

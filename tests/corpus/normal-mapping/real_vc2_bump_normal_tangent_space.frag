@@ -1,5 +1,4 @@
 // expect: pass
-// known: normal_map passes, but linear filtering still shortens the un-normalised normal at the bricks' bevels and specular's shininess-48 setting amplifies it (error 0.36)
 // fails-exactly:
 // diagnosis: none
 // source: a university shader-programming lab (Praktikum), shader/bump_normal.frag (github.com/p3nrose/VC2, Praktikum_ShaderProgramming) — whole shader, renamed only: vUV->uv, lightDirection->lightDirTS, cameraDirection->viewDirTS, albedoMap->diffuseMap, ambientColor->kAmbient, diffuseColor->(kDiffuse * lightColor), specularColor->(kSpecular * lightColor); kept: the decoded normal used without normalize, ungated Blinn-Phong

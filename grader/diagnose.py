@@ -35,8 +35,11 @@ MAX_NAMED = 3
 #: Two mistakes are named together when their pair is this much nearer than the nearest one
 #: alone (a second mistake that changes little of the picture is not worth naming).
 PAIR_NEARER = 0.7
-#: Pairs are compared among this many nearest single mistakes.
+#: Pairs are compared among this many nearest single mistakes ...
 PAIRS_OF = 5
+#: ... and every pair with one of this many nearest: a mistake that changes much of the
+#: picture (a transposed TBN) hides the second one, which alone may be far (a flipped green).
+PAIRS_WITH = 2
 
 
 class Diagnoser:
@@ -102,8 +105,9 @@ class Diagnoser:
 
     def distances(self, prepared: Prepared) -> dict[str, float]:
         """Mean absolute difference over covered pixels, per known set (mistakes, references;
-        pairs only of the PAIRS_OF nearest mistakes: a pair's two mistakes each explain part
-        of the picture, so each is near on its own, and comparing all pairs took 0.3 s)."""
+        pairs only of the PAIRS_OF nearest mistakes, or with one of the PAIRS_WITH nearest: a
+        pair's two mistakes each explain part of the picture, so at least one is near on its
+        own, and comparing all pairs took 0.3 s)."""
         prog = self.r.program(prepared.glsl)
         try:
             student = render_set(
@@ -122,11 +126,12 @@ class Diagnoser:
         singles = [n for n in self.names if not n.startswith("pair:")]
         dist = self._distances(mine, singles)
         near = sorted((n for n in singles if not n.startswith("reference:")), key=dist.__getitem__)
-        close = set(near[:PAIRS_OF])
+        close, lead = set(near[:PAIRS_OF]), set(near[:PAIRS_WITH])
         wanted = [
             f"pair:{p.id}"
             for p in self.pairs
-            if {p.first.id, p.second.id} <= close and f"pair:{p.id}" in self.index
+            if ({p.first.id, p.second.id} <= close or {p.first.id, p.second.id} & lead)
+            and f"pair:{p.id}" in self.index
         ]
         return dist | self._distances(mine, wanted)
 

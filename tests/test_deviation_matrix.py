@@ -107,6 +107,37 @@ CLASSES = [
         ),
         frozenset(),
     ),
+    # confined to the top (+y) face, which only the "top" light's poses show lit
+    Deviation(
+        "normal map ignored on the top face",
+        "normal-mapping",
+        _edit(
+            NM,
+            r"(    vec3 l = normalize\(lightPos - worldPos\);)",
+            r"    if (worldNormal.y > 0.5) n = normalize(worldNormal);\n\1",
+        ),
+        frozenset({"normal_map"}),
+    ),
+    Deviation(
+        "tangent flipped on the top face",
+        "normal-mapping",
+        _edit(
+            NM,
+            r"(    vec3 n = normalize\(tbn)",
+            r"    if (worldNormal.y > 0.5) tbn[0] = -tbn[0];\n\1",
+        ),
+        frozenset({"normal_map"}),
+    ),
+    Deviation(
+        "specular missing on the top face",
+        "normal-mapping",
+        _edit(
+            NM,
+            r"(    fragColor = )",
+            r"    if (worldNormal.y > 0.5) specular = vec3(0.0);\n\1",
+        ),
+        frozenset({"specular"}),
+    ),
     Deviation(
         "gamma curve on the output",
         "shadow-mapping",
@@ -151,8 +182,6 @@ MISTAKES = [
 #: (specular_view_dependent) both follow the view vector and the reflection: a mistake in one
 #: fails the other on its own as well; the diagnosis names the right one.
 KNOWN = {
-    ("normal-mapping", "mistake reflect-sign"): "the mirrored highlight also moves wrongly: "
-    "specular_view_dependent fails on its own",
     ("normal-mapping", "mistake view-vector-constant"): "a constant view vector also gives "
     "the highlight the wrong shape: specular fails on its own",
 }

@@ -86,7 +86,9 @@ def test_normal_map_adds_bump_detail_and_a_moving_highlight(renderers: Any) -> N
     by_light: dict[tuple[float, ...], list[np.ndarray]] = {}
     for light, c in centroids.values():
         by_light.setdefault(light, []).append(c)
-    for light, cs in by_light.items():
+    moving = {light: cs for light, cs in by_light.items() if len(cs) > 1}
+    assert len(moving) >= 3, f"only {len(moving)} lights are seen from two cameras or more"
+    for light, cs in moving.items():  # a light with one camera shows relief, not motion
         spread = max(float(np.linalg.norm(a - b)) for a in cs for b in cs)
         assert spread > 0.3, f"light {light}: the highlight moves only {spread:.2f} world units"
     r.release_program(ref)

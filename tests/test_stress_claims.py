@@ -177,3 +177,35 @@ def test_stress_pose_does_what_its_why_says(gl_ctx: Any, name: str) -> None:
     geo = _cube_geometry(pose) if exercise == "normal-mapping" else None
     problem = CLAIMS[name](geo, pose)
     assert problem is None, f"{name}: {problem} (its why: {pose.why[:90]}...)"
+
+
+#: The cube's faces a camera above the floor can see; a bug confined to one of them (a tangent
+#: frame wrong only there, a highlight dropped there) must show in some canonical pose.
+SEEN_FACES = {"-x": (0, -1), "+x": (0, 1), "+y": (1, 1), "+z": (2, 1)}
+
+
+@pytest.mark.parametrize("face", list(SEEN_FACES))
+def test_every_visible_face_is_shown_lit_and_with_a_highlight(gl_ctx: Any, face: str) -> None:
+    """Issue 10 item 11: no canonical pose showed the top face lit or its highlight."""
+    from pathlib import Path
+
+    axis, sign = SEEN_FACES[face]
+    scene = load_scene("normal-mapping")
+    r = Renderer(gl_ctx, scene, size=SIZE)
+    ref = Path(__file__).resolve().parent.parent / "reference_shaders" / "normal_mapping_blinn.frag"
+    prog = r.own_program(ref)
+    lit, shine = {}, {}
+    try:
+        for pose in scene.select("canonical"):
+            geo = _cube_geometry(pose)
+            on = geo["n"][:, axis] * sign > 0.5
+            lit[pose.name] = int((on & (geo["nl"] > 0.2)).sum())
+            spec = r.render(prog, pose, overrides=scene.variants["specular"])[..., :3].max(-1)
+            g = r.render(r.analysis_program(), pose)
+            spec_px = spec[g[..., 3] > 0.5]
+            shine[pose.name] = int((on & (spec_px > 0.1)).sum())
+    finally:
+        r.release_program(prog)
+        r.release()
+    assert max(lit.values()) >= 1200, f"{face}: lit pixels per canonical pose {lit}"
+    assert max(shine.values()) >= 60, f"{face}: highlight pixels per canonical pose {shine}"

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from grader import metrics
+from grader import geometry, metrics
 from grader.checks import Evidence, RenderSet
 from grader.scene import Pose
 
@@ -49,6 +49,23 @@ def lit_mask(ev: Evidence, pose: Pose) -> np.ndarray:
             ("lit", pose.name), lambda: ev.covered(pose) & (shading(ev, ref, pose) > SHADING_LIT)
         )
     )
+
+
+FACE_NAMES = ("-x", "+x", "-y", "+y", "-z", "+z")
+
+
+def faces(ev: Evidence, pose: Pose) -> np.ndarray:
+    """The cube face (an index into FACE_NAMES) of each covered pixel: the axis along which
+    the surface point lies farthest out, in the cube's own frame."""
+
+    def make() -> np.ndarray:
+        rot = geometry.rotation(ev.scene.objects[0].rotation)[:3, :3]
+        p = ev.gbuffer[pose.name][..., :3][ev.covered(pose)].astype(np.float64) @ rot
+        axis = np.argmax(np.abs(p), axis=-1)
+        positive = np.take_along_axis(p, axis[:, None], axis=-1)[:, 0] > 0
+        return np.asarray(2 * axis + positive, np.int8)
+
+    return np.asarray(ev.once(("faces", pose.name), make))
 
 
 def highlight_pixels(ev: Evidence, pose: Pose, cov: np.ndarray, threshold: float) -> np.ndarray:

@@ -42,22 +42,46 @@ KEEP = 0.9
 RELIEF_HIGHLIGHT = 0.01
 
 
-def _residual(ev: Evidence, renders: RenderSet, pose: Pose, model: str) -> float:
-    """Mean absolute colour the fit to ``model`` leaves over, at the relief's scale,
-    highlights left out."""
+#: A face is judged on its own when the template's residual there is at least this share of
+#: all of it: a mistake confined to one face (a tangent frame wrong only there) would be
+#: diluted by the faces that are right.
+FACE_SHARE = 0.1
+
+
+def _residual(ev: Evidence, renders: RenderSet, pose: Pose, model: str) -> np.ndarray:
+    """Per covered pixel: the absolute colour the fit to ``model`` leaves over, at the
+    relief's scale; NaN where a highlight is (left out) or among the largest (1 - KEEP)."""
     cov = ev.covered(pose)
     _, obs, fitted = _nm.fit(ev, renders, "diffuse", pose, model)
+    out = np.full(len(obs), np.nan, np.float32)
     if not len(obs):
-        return 0.0
+        return out
     res = np.zeros(cov.shape, np.float32)
     res[cov] = (obs - fitted).mean(axis=-1)
     smooth = np.abs(metrics.blur_masked(res, cov, RELIEF_SIGMA_PX)[cov])
-    smooth = smooth[~_nm.highlight_pixels(ev, pose, cov, RELIEF_HIGHLIGHT)]
-    if not len(smooth):
-        return 0.0
-    k = max(1, int(KEEP * len(smooth)))
-    kept = np.partition(smooth, k - 1)[:k] if k < len(smooth) else smooth
-    return float(kept.mean())
+    use = np.flatnonzero(~_nm.highlight_pixels(ev, pose, cov, RELIEF_HIGHLIGHT))
+    if not len(use):
+        return out
+    k = max(1, int(KEEP * len(use)))
+    kept = use[np.argpartition(smooth[use], k - 1)[:k]] if k < len(use) else use
+    out[kept] = smooth[kept]
+    return out
+
+
+def _sums(ev: Evidence, res: dict[str, np.ndarray]) -> tuple[float, np.ndarray]:
+    """The sum over poses of each pose's mean residual, and per face the sum of residuals
+    and of pixels counted."""
+    total = 0.0
+    per_face = np.zeros((2, len(_nm.FACE_NAMES)))
+    for pose in ev.canonical:
+        r = res[pose.name]
+        ok = ~np.isnan(r)
+        if ok.any():
+            total += float(r[ok].mean())
+            f = _nm.faces(ev, pose)[ok]
+            per_face[0] += np.bincount(f, weights=r[ok], minlength=len(_nm.FACE_NAMES))
+            per_face[1] += np.bincount(f, minlength=len(_nm.FACE_NAMES))
+    return total, per_face
 
 
 def _models(ev: Evidence) -> list[str]:
@@ -70,30 +94,39 @@ def _models(ev: Evidence) -> list[str]:
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     first = next(iter(ev.refs))
-    err_t, per_template = 0.0, {}
-    for pose in ev.canonical:
-        et = float(
-            ev.once(
-                ("nm_template_residual", pose.name),
-                lambda p=pose: _residual(ev, ev.template, p, first),
-            )
-        )
-        err_t += et
-        per_template[pose.name] = et
-    best: dict[str, float] | None = None
-    model_used = first
+
+    def template() -> tuple[float, np.ndarray]:
+        return _sums(ev, {p.name: _residual(ev, ev.template, p, first) for p in ev.canonical})
+
+    err_t, faces_t = ev.once(("nm_template_residual",), template)
+    judged = faces_t[0] >= FACE_SHARE * faces_t[0].sum()
+    mean_t = faces_t[0] / np.maximum(faces_t[1], 1)
+
+    def judge(model: str) -> tuple[float, float, int]:
+        res = {p.name: _residual(ev, ev.student, p, model) for p in ev.canonical}
+        err_s, faces_s = _sums(ev, res)
+        mean_s = faces_s[0] / np.maximum(faces_s[1], 1)
+        ratios = np.where(judged, mean_s / np.maximum(mean_t, 1e-12), 0.0)
+        worst = int(np.argmax(ratios))
+        overall = metrics.ratio(err_s, err_t)
+        return max(overall, float(ratios[worst])), overall, worst
+
+    results = {}
     for model in _models(ev):
-        errs = {pose.name: _residual(ev, ev.student, pose, model) for pose in ev.canonical}
-        if best is None or sum(errs.values()) < sum(best.values()):
-            best, model_used = errs, model
-        if metrics.ratio(sum(errs.values()), err_t) <= 0.5 * params["pass"]:
+        results[model] = judge(model)
+        if results[model][0] <= 0.5 * params["pass"]:
             break  # clearly the reference's shading: the readings cannot do better enough
-    assert best is not None
-    err_s = sum(best.values())
-    per_pose = {n: round(metrics.ratio(e, per_template[n]), 3) for n, e in best.items()}
-    value = metrics.ratio(err_s, err_t)
+    model_used = min(results, key=lambda m: results[m][0])
+    value, overall, worst = results[model_used]
+    face = _nm.FACE_NAMES[worst]
     if value <= params["pass"]:
         msg = f"diffuse shading matches the reference (error {value:.3f} of the template's)"
+    elif overall <= params["pass"]:
+        msg = (
+            f"diffuse shading differs from the reference on the {face} face (error {value:.2f} "
+            f"of the template's there) and matches it elsewhere: on that face only, the "
+            f"normal map is not used or its tangent frame is wrong"
+        )
     elif 0.8 <= value <= 1.25:
         msg = (
             f"diffuse shading is as far from the reference as the template's ({value:.2f}): "
@@ -104,9 +137,5 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     return Measure(
         value,
         msg,
-        {
-            "reference": model_used,
-            "per_pose": per_pose,
-            "mean_residual": round(err_s / len(ev.canonical), 5),
-        },
+        {"reference": model_used, "overall": round(overall, 4), "worst_face": face},
     )

@@ -40,6 +40,9 @@ VARIANTS = ("specular", "specular2")
 #: A strength off by 25 % fails like a shape off by 8 %: strength errors count a third.
 STRENGTH_WEIGHT = 1.0 / 3.0
 USE = ("A", "D", "S")
+#: A pose's own highlight strength is judged where its highlight is at least this share of
+#: the poses' mean size (a sliver of highlight gives a noisy weight).
+POSE_FAIR = 0.25
 
 
 def _split(ev: Evidence, name: str, variant: str, pose: Pose) -> dict[str, Any]:
@@ -64,12 +67,14 @@ def _model(ev: Evidence, name: str) -> dict[str, float]:
     for variant in VARIANTS:
         err = mag = unlit_err = 0.0
         weights = []
-        for pose in ev.canonical:
+        per_pose: list[tuple[float, float, int]] = []  # (mean weight, highlight size, pose)
+        for i, pose in enumerate(ev.canonical):
             sp = _split(ev, name, variant, pose)
             if not len(sp["lit"]):
                 continue
             coef, obs, fitted = _nm.fit(ev, ev.student, variant, pose, name, USE, lit_only=True)
             weights.append(coef[:, 2] * sp["mag"])
+            per_pose.append((float(coef[:, 2].mean()), sp["mag"], i))
             err += float(np.abs(obs[sp["lit"]] - fitted[sp["lit"]]).mean())
             mag += sp["mag"]
             if len(sp["unlit"]):  # facing away from the light: zero (gated) or the ungated term
@@ -83,25 +88,37 @@ def _model(ev: Evidence, name: str) -> dict[str, float]:
         out[f"{variant}_weight_r"], out[f"{variant}_weight_g"], out[f"{variant}_weight_b"] = (
             float(x) for x in w
         )
+        # a highlight dropped at some poses only (on one face) hides in the average: the
+        # weakest pose with a highlight of a fair size counts too
+        fair = [p for p in per_pose if p[1] >= POSE_FAIR * mag / max(len(per_pose), 1)]
+        worst = max(fair, key=lambda p: abs(p[0] - 1.0), default=(1.0, 0.0, -1))
+        out[f"{variant}_pose_weight"], out[f"{variant}_pose"] = worst[0], float(worst[2])
     return out
 
 
 def _strength(r: dict[str, float], variant: str) -> float:
-    return max(abs(r[f"{variant}_weight_{c}"] - 1.0) for c in "rgb")
+    return max(
+        *(abs(r[f"{variant}_weight_{c}"] - 1.0) for c in "rgb"),
+        abs(r[f"{variant}_pose_weight"] - 1.0),
+    )
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
+    def shape(r: dict[str, float]) -> float:
+        return max(r[v] for v in (*VARIANTS, *(f"{v}_unlit" for v in VARIANTS)))
+
     def score(r: dict[str, float]) -> float:
-        shape = max(r[v] for v in (*VARIANTS, *(f"{v}_unlit" for v in VARIANTS)))
         strength = max(_strength(r, v) for v in VARIANTS)
-        return max(shape, STRENGTH_WEIGHT * strength)
+        return max(shape(r), STRENGTH_WEIGHT * strength)
 
     results = {name: _model(ev, name) for name in ev.refs}
     if min(score(r) for r in results.values()) > params["pass"]:
         # pow(.., shininess) magnifies a normal 1 % short into a highlight 40 % weaker: code
         # that reads the handout so (an un-normalised normal, texelFetch) is judged as read
         results |= {name: _model(ev, name) for name in ev.readings}
-    best = min(results, key=lambda n: score(results[n]))
+    # equal scores (a strength error of the student's own weighs the same against every
+    # model): the model whose shape fits best explains the rest
+    best = min(results, key=lambda n: (round(score(results[n]), 6), shape(results[n])))
     r = results[best]
     value = score(r)
     w1 = [r[f"specular_weight_{c}"] for c in "rgb"]
@@ -136,6 +153,21 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             f"{r['specular2']:.2f}): shininess is not used as the exponent"
         )
         hint = "Use the uniform shininess as the exponent: pow(max(dot(n, h), 0.0), shininess)."
+    elif max(r["specular"], r["specular2"]) <= params["pass"] and (
+        max(abs(r[f"{v}_pose_weight"] - 1.0) for v in VARIANTS)
+        > max(abs(np.mean(w) - 1.0) for w in (w1, w2)) + 0.1
+    ):
+        v = max(VARIANTS, key=lambda v: abs(r[f"{v}_pose_weight"] - 1.0))
+        pose = ev.canonical[int(r[f"{v}_pose"])]
+        msg = (
+            f"the highlight is right at some poses but not at {pose.name} (its strength there "
+            f"is {round(r[f'{v}_pose_weight'], 2) + 0.0:.2f} of the reference's): the specular term is missing "
+            "or different on the faces that pose shows"
+        )
+        hint = (
+            "Compute the specular term the same way on every face: no condition on the face, "
+            "the normal or the position around it."
+        )
     elif max(r["specular"], r["specular2"]) <= params["pass"]:
         msg = (
             f"the highlight has the right shape but the wrong strength ({np.mean(w1):.2f} of the "

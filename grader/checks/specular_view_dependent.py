@@ -25,6 +25,10 @@ HINT = (
 )
 
 
+#: A pose where the student's highlight holds less than this share of the model's has none.
+MISSING = 0.1
+
+
 def _centroid(
     ev: Evidence, renders: RenderSet, pose: Pose, models: tuple[str, ...] = ()
 ) -> np.ndarray | None:
@@ -32,16 +36,21 @@ def _centroid(
     the ambient and diffuse light the fit finds in it (constants in place of kAmbient or
     kDiffuse) as fitted with the nearest of ``models``, so that only the highlight weighs."""
     cov = ev.covered(pose)
+    lit = _nm.lit_mask(ev, pose)
     spec_px = metrics.finite(renders.at("specular", pose))[..., :3][cov]
+    own = None
     if renders is ev.student:
         fits = {n: _nm.fit(ev, renders, "specular", pose, n, ("A", "D", "S")) for n in models}
         name = min(fits, key=lambda n: float(np.abs(fits[n][1] - fits[n][2]).mean()))
         coef, obs, _ = fits[name]
         b = _nm.bases(ev, name, "specular", pose)
         spec_px = obs - coef[:, 0][None, :] * b["A"] - coef[:, 1][None, :] * b["D"]
+        own = float(np.clip(b["S"] @ metrics.LUMA, 0.0, None)[lit[cov]].sum())
     spec = np.zeros(cov.shape, np.float32)
     spec[cov] = np.clip(spec_px @ metrics.LUMA, 0.0, None)
-    weights = np.where(_nm.lit_mask(ev, pose), spec, 0.0)
+    weights = np.where(lit, spec, 0.0)
+    if own is not None and float(weights.sum()) < MISSING * own:
+        return None  # what is left is the fit's noise, not a highlight to follow
     return metrics.weighted_centroid(ev.gbuffer[pose.name][..., :3], weights)
 
 

@@ -59,7 +59,10 @@ camera: {fov: 38.0, near: 0.1, far: 50.0, target: [0.0, 0.0, 0.0]}
 poses:
   # Chosen by rendering the reference's specular term alone: in every canonical pose the
   # highlight covers a clear part of a visible face, and it moves between the cameras of a light;
-  # the highlights fall on the +z, -x and +x faces (three different tangent frames).
+  # the highlights fall on the +z, -x, +x and +y faces (four different tangent frames). The
+  # cameras above show the top face, which the others see edge-on: under "top" with its
+  # highlight, under "top-grazing" lit from -x so that its relief shows a wrong tangent there
+  # (a mistake confined to one face must show somewhere: tests/test_stress_claims.py).
   cameras:
     left:        [-1.46, 1.12, 5.08]
     far-left:    [-3.93, 1.12, 3.53]
@@ -68,10 +71,14 @@ poses:
     front-right: [2.8, 1.12, 4.48]
     east:        [5.08, 1.12, 1.46]
     north-east:  [3.53, 1.12, 3.93]
+    above:       [1.6, 4.8, 3.2]
+    above-left:  [-1.4, 4.8, 3.2]
   lights:
     key:  [2.17, 1.16, 3.76]
     side: [-3.76, 1.16, 2.17]
     back-right: [3.76, 1.16, -2.17]   # puts the highlight on the +x face (a non-identity frame)
+    top: [-0.3, 4.8, -3.4]            # the top (+y) face's highlight, seen from above
+    top-grazing: [-4.5, 2.2, 0.5]     # the top face's relief under a low light from -x (T on top is +x)
   canonical:
     - [left, key]
     - [far-left, key]
@@ -83,6 +90,9 @@ poses:
     - [right, side]
     - [east, back-right]
     - [north-east, back-right]
+    - [above, top]
+    - [above-left, top]
+    - [above, top-grazing]
   stress:
     - name: light-grazing
       camera: [3.2, 2.3, 3.6]

@@ -150,6 +150,32 @@ CLASSES = [
         frozenset({"spotlight"}),
     ),
     Deviation(
+        "shadowed points lit by the light's colour (kAmbient * albedo * lightColor)",
+        "shadow-mapping",
+        _edit(
+            SM,
+            r"fragColor = vec4\(ambient, 1\.0\);",
+            "fragColor = vec4(ambient * lightColor, 1.0);",
+        ),
+        frozenset({"shadow_ambient_only"}),
+    ),
+    Deviation(
+        "shadows dropped near the cone's fringe",
+        "shadow-mapping",
+        _edit(
+            SM,
+            r"    if \(!lit\) \{",
+            "    if (spot < 1.0) lit = true;  // only inside the inner cone\n    if (!lit) {",
+        ),
+        frozenset({"shadow_placement"}),
+    ),
+    Deviation(
+        "shadows skipped on receivers the light grazes",
+        "shadow-mapping",
+        _edit(SM, r"    if \(!lit\) \{", "    if (dot(n, l) < 0.35) lit = true;\n    if (!lit) {"),
+        frozenset({"shadow_placement"}),
+    ),
+    Deviation(
         "literal light colour",
         "shadow-mapping",
         _edit(SM, r"\* albedo \* lightColor;", "* albedo * vec3(1.0);"),

@@ -209,3 +209,20 @@ def test_every_visible_face_is_shown_lit_and_with_a_highlight(gl_ctx: Any, face:
         r.release()
     assert max(lit.values()) >= 1200, f"{face}: lit pixels per canonical pose {lit}"
     assert max(shine.values()) >= 60, f"{face}: highlight pixels per canonical pose {shine}"
+
+
+def test_some_shadow_falls_in_the_cone_s_fringe(gl_ctx: Any) -> None:
+    """Issue 10 item 11: shadows dropped between the inner and the outer cone scored 100, since
+    every canonical shadow lay inside the inner cone."""
+    scene = load_scene("shadow-mapping")
+    r = Renderer(gl_ctx, scene, size=SIZE)
+    band = {}
+    try:
+        for pose in scene.select("canonical"):
+            g = r.render(r.analysis_program(), pose)  # margin, spot factor, n.l, coverage
+            shadow = (g[..., 3] > 0.5) & (g[..., 0] < -0.025) & (g[..., 2] > 0.15)
+            band[pose.name] = int((shadow & (g[..., 1] > 0.5) & (g[..., 1] < 0.95)).sum())
+    finally:
+        r.release()
+    # the fringe is a ring 8 degrees wide: at 96 px about a hundred shadowed pixels per pose
+    assert sum(band.values()) >= 150, f"shadow pixels in the fringe per canonical pose: {band}"

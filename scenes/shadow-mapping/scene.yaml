@@ -43,6 +43,9 @@ variants:
   lit_occluded: {shadow_map: occluded}
   ambient: {kDiffuse: 0.0, shadow_map: empty}
   scaled: {kAmbient: 0.35, kDiffuse: 0.6, lightColor: [1.0, 0.8, 0.55]}
+  # the student's own ambient term under the tinted light of "scaled": shadowed points must
+  # equal it there too (under a white light kAmbient * albedo * lightColor looks right)
+  scaled_ambient: {kAmbient: 0.35, kDiffuse: 0.0, lightColor: [1.0, 0.8, 0.55], shadow_map: empty}
 stress_variants: [full, lit, lit_occluded, ambient]
 
 light:
@@ -63,6 +66,9 @@ poses:
     front-right: {pos: [2.4, 2.8, 2.2], target: [-0.8, 0.6, -4.2]}
     front-left:  {pos: [-2.8, 2.6, 1.8], target: [0.9, 0.6, -4.2]}
     high:        {pos: [0.5, 4.6, 0.8], target: [-0.2, 0.2, -4.0]}
+    # aimed above the logo: its shadow falls in the cone's fringe (between the inner and the
+    # outer angle), where no other light puts a shadow
+    fringe:      {pos: [2.4, 2.8, 2.2], target: [1.0, 2.5, -4.2]}
   stress:
     - name: light-grazing-floor
       camera: {eye: [0.0, 3.2, 7.0], target: [0.0, 1.0, -3.0]}

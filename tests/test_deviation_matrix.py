@@ -65,6 +65,12 @@ CLASSES = [
         frozenset({"specular"}),
     ),
     Deviation(
+        "Lambert factor not clamped (negative light)",
+        "normal-mapping",
+        _edit(NM, r"max\(dot\(n, l\), 0\.0\)", "dot(n, l)"),
+        frozenset({"base_lighting"}),
+    ),
+    Deviation(
         "literal specular weight",
         "normal-mapping",
         _edit(NM, r"kSpecular \*", "0.5 *"),

@@ -51,6 +51,31 @@ def lit_mask(ev: Evidence, pose: Pose) -> np.ndarray:
     )
 
 
+#: A colour channel below this is negative light (a dot product not clamped), not rounding.
+NEGATIVE = -0.01
+
+
+def negative_light(ev: Evidence) -> tuple[float, float, str]:
+    """The largest share of the cube's pixels with a colour below zero in any of the student's
+    renders (stress poses included), the lowest value, and where: light cannot be negative,
+    and the display clamps it to black, so no comparison of shapes notices it."""
+    key = ("negative_light",)
+    if key not in ev.cache:
+        share, low, where = 0.0, 0.0, ""
+        for (variant, pose_name), img in ev.student.items():
+            cov = ev.gbuffer[pose_name][..., 3] > 0.5
+            px = metrics.finite(img)[..., :3][cov].min(axis=-1)
+            if not len(px):
+                continue
+            s = float((px < NEGATIVE).mean())
+            if s > share:
+                share, where = s, f"pose {pose_name}, {variant} render"
+            low = min(low, float(px.min()))
+        ev.cache[key] = (share, low, where)
+    share, low, where = ev.cache[key]
+    return float(share), float(low), str(where)
+
+
 FACE_NAMES = ("-x", "+x", "-y", "+y", "-z", "+z")
 
 

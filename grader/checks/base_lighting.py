@@ -9,7 +9,9 @@ model puts a highlight are left out, so a kSpecular the shader ignores does not 
 - scaling: the render with other kAmbient, kDiffuse and a tinted lightColor equals the student's
   own ambient and diffuse terms rescaled by those factors; the fitted factors say which uniform
   is not followed;
-- colour: the diffuse term is albedo * lightColor times a scalar (the Lambert factor).
+- colour: the diffuse term is albedo * lightColor times a scalar (the Lambert factor);
+- negative: the share of the cube's pixels with a colour below zero in any render (an
+  unclamped n.l), which the display shows as black and no fit of shapes notices.
 The worst one counts.
 """
 
@@ -139,12 +141,21 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     a_rel, d_rel = a_fit / (ka2 / ka), d_fit / ((kd2 / kd) * tint)
     # under the tinted light every channel of the diffuse term must follow the tint alike
     parts["light_colour"] = float(np.ptp(d_rel) / max(float(np.mean(np.abs(d_rel))), 1e-6))
+    negative, lowest, where = _nm.negative_light(ev)
+    parts["negative"] = negative
     worst = metrics.worst(parts, higher_is_better=False)
     value = parts[worst]
     text, hint = _explain(worst, a_rel, d_rel)
+    if worst == "negative":
+        text = (
+            f"the colour is below zero on {negative:.0%} of the cube's pixels (down to "
+            f"{lowest:.2f}, at {where}): a term goes negative where the surface faces away "
+            "from the light"
+        )
     message = (
         f"relative errors: ambient {amb:.3f}, scaling {lin:.3f}, colour {col:.3f}, "
         f"light colour {parts['light_colour']:.3f}"
+        + (f"; negative light on {negative:.0%} of the pixels" if negative > 0 else "")
     ) + (
         ""
         if kd_used or worst == "kdiffuse"
@@ -184,6 +195,12 @@ def _explain(worst: str, a_rel: np.ndarray, d_rel: np.ndarray) -> tuple[str, str
         return (
             "setting kDiffuse = 0 leaves the diffuse light: the shader does not use kDiffuse",
             "Multiply the diffuse term by the uniform kDiffuse, not a constant of your own.",
+        )
+    if worst == "negative":
+        return (
+            "",
+            "Clamp the Lambert factor: kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor "
+            "(and in the specular term, pow(max(dot(n, h), 0.0), shininess)).",
         )
     if worst == "ambient":
         return (

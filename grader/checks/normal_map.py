@@ -42,6 +42,9 @@ KEEP = 0.9
 RELIEF_HIGHLIGHT = 0.01
 
 
+#: Above this share of pixels with negative light the measure depends on base_lighting's
+#: clamp (the same bound base_lighting's pass threshold puts on it).
+NEGATIVE_SHARE = 0.05
 #: A face is judged on its own when the template's residual there is at least this share of
 #: all of it: a mistake confined to one face (a tangent frame wrong only there) would be
 #: diluted by the faces that are right.
@@ -134,8 +137,12 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         )
     else:
         msg = f"diffuse shading differs from the reference: error {value:.2f} of the template's"
+    # the fit's Lambert factor is clamped at 0: an unclamped one (negative light, base_lighting
+    # reports it) leaves residuals on every face turned away, whatever the normal
+    negative = _nm.negative_light(ev)[0] > NEGATIVE_SHARE
     return Measure(
         value,
         msg,
         {"reference": model_used, "overall": round(overall, 4), "worst_face": face},
+        needs=("base_lighting",) if negative else (),
     )

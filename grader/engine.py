@@ -17,7 +17,7 @@ from typing import Any, TypeVar, cast
 
 import numpy as np
 
-from grader import checks, digest, gl, interface, metrics
+from grader import checks, digest, gl, interface, loops, metrics
 from grader.checks import Evidence, RenderSet
 from grader.diagnose import Diagnoser
 from grader.frontend import prepare
@@ -147,6 +147,8 @@ class Grader:
             prepared = prepare(sub, exercise=self.exercise, entry=self.settings.entry)
             timings["translate"] = prepared.translate_seconds
             warnings = self._check_interface(sub.text) if sub.language == "glsl" else ()
+            limit = loops.limit_warning(prepared.glsl, renderer=self.info.get("renderer", ""))
+            warnings += (limit,) if limit else ()
             prepared = dataclasses.replace(prepared, warnings=prepared.warnings + warnings)
             fixed = self.fixed()  # before the student's program exists: nothing to leak if it fails
             t = time.perf_counter()
@@ -223,7 +225,8 @@ class Grader:
         failed = {c.id for c in results if not c.passed}
         if notes == (UNCHANGED,):
             diagnoses = self.diagnoser().named("unchanged-template", sub.language)
-        elif failed:
+        elif failed and not any(w.startswith(loops.WARNING_START) for w in prepared.warnings):
+            # (past the renderer's loop limit the render is cut short: no mistake explains it)
             t = time.perf_counter()
             # a known mistake explains checks that fail on their own, not those it left
             # unmeasured (no specular yet is not a wrong view vector)

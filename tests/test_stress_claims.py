@@ -109,17 +109,25 @@ def _shadow_share(g: np.ndarray) -> float:
     return float((cone & (g[..., 0] < -0.025)).sum() / max(int(cone.sum()), 1))
 
 
-def _canonical_max(measure: Any) -> float:
+def _canonical_max(measure: Any, eye: tuple[float, ...] | None = None) -> float:
+    """The largest value over the canonical poses (those seen from ``eye`` only, if given)."""
     return max(
-        measure(_shadow_gbuffer(p)) for p in load_scene("shadow-mapping").select("canonical")
+        measure(_shadow_gbuffer(p))
+        for p in load_scene("shadow-mapping").select("canonical")
+        if eye is None or p.eye == eye
     )
 
 
 def _floor_grazing(g: np.ndarray, pose: Pose) -> str | None:
-    share, usual = _grazing_share(g), _canonical_max(_grazing_share)
+    # the same camera under the canonical lights (the close-up of the letters' feet sees
+    # their sides grazed by the high light: another view)
+    share, usual = _grazing_share(g), _canonical_max(_grazing_share, pose.eye)
     if share >= 3 * usual:
         return None
-    return f"{share:.0%} of the lit cone has n.l < 0.2, the canonical poses up to {usual:.0%}"
+    return (
+        f"{share:.0%} of the lit cone has n.l < 0.2, the canonical poses from its camera up "
+        f"to {usual:.0%}"
+    )
 
 
 def _half_outside(g: np.ndarray, pose: Pose) -> str | None:
@@ -226,3 +234,21 @@ def test_some_shadow_falls_in_the_cone_s_fringe(gl_ctx: Any) -> None:
         r.release()
     # the fringe is a ring 8 degrees wide: at 96 px about a hundred shadowed pixels per pose
     assert sum(band.values()) >= 150, f"shadow pixels in the fringe per canonical pose: {band}"
+
+
+def test_contact_shadows_are_seen_from_close_by(gl_ctx: Any) -> None:
+    """Issue 10 item 11: a bias of 0.035 (outside the lab's band) lifted the shadows off the
+    letters' feet, but at the grading size that strip was a few pixels wide in every pose."""
+    scene = load_scene("shadow-mapping")
+    r = Renderer(gl_ctx, scene, size=SIZE)
+    strip = {}
+    try:
+        for pose in scene.select("canonical"):
+            g = r.render(r.analysis_program(), pose)
+            cone = (g[..., 3] > 0.5) & (g[..., 1] > 0.5) & (g[..., 2] > 0.15)
+            m = g[..., 0]  # how far behind the occluder, in xMaxDepth units
+            strip[pose.name] = int((cone & (m < -0.025) & (m > -0.035)).sum())
+    finally:
+        r.release()
+    # a bias of 0.035 lights these: enough of them to move the IoU well past its threshold
+    assert max(strip.values()) >= 50, f"contact-shadow pixels per canonical pose: {strip}"

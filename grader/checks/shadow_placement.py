@@ -24,17 +24,48 @@ HINT_HLSL = (
 )
 
 
+#: Shadowed points this close behind their occluder (in xMaxDepth units, past the band where
+#: an accepted bias decides) are the contact shadow: a bias too large lights them first.
+CONTACT_BELOW = -0.06
+#: A failure is the bias's when most of the shadow the student misses lies there.
+CONTACT_SHARE = 0.6
+
+
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
-    scores = {}
+    scores, contact = {}, {}
     for pose in ev.canonical:
         m = _sm.masks(ev, pose)
         decided = m.ref_shadow | m.ref_lit
         scores[pose.name] = metrics.iou(m.student_shadow & decided, m.ref_shadow)
+        missed = m.ref_shadow & ~m.student_shadow
+        near = missed & (ev.gbuffer[pose.name][..., 0] >= CONTACT_BELOW)
+        contact[pose.name] = float(near.sum()) / max(int(missed.sum()), 1)
+        wrong = m.student_shadow & m.ref_lit
+        if wrong.sum() > missed.sum():
+            contact[pose.name] = 0.0  # shadows where there are none: not the bias
     worst = metrics.worst(scores, higher_is_better=True)
     value = scores[worst]
+    msg = (
+        f"shadow masks overlap the reference's with IoU {value:.2f} at worst ({worst}); "
+        f"mean {sum(scores.values()) / len(scores):.2f}"
+    )
+    hint = None
+    if value < params["pass"] and contact[worst] >= CONTACT_SHARE:
+        msg += (
+            f"; {contact[worst]:.0%} of the shadow missing there lies just behind its occluder: "
+            "the shadow is lifted off where the letters stand on the floor"
+        )
+        hint = (
+            "The depth bias is too large: the lab's is 0.01 (in xMaxDepth units, 0.25 scene "
+            "units); a bias of a few hundredths leaves the feet of the letters lit. Keep it "
+            "between 0.005 and 0.02, and not scaled up on surfaces that face the light."
+        )
     return Measure(
         value,
-        f"shadow masks overlap the reference's with IoU {value:.2f} at worst ({worst}); "
-        f"mean {sum(scores.values()) / len(scores):.2f}",
-        {"iou": {k: round(v, 3) for k, v in scores.items()}},
+        msg,
+        {
+            "iou": {k: round(v, 3) for k, v in scores.items()},
+            "contact_share": round(contact[worst], 3),
+        },
+        hint=hint,
     )

@@ -33,8 +33,9 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         diff = metrics.abs_diff(_sm.unshadowed(ev, pose), ref.at("lit", pose))
         err["lit"][0] += metrics.masked_mean(diff, m.cone)
         err["lit"][1] += metrics.masked_mean(diff, m.outside)
-        # other kAmbient, kDiffuse and a tinted light: where neither shader shadows
-        open_cone = m.cone & ~m.student_shadow & ~m.ref_shadow
+        # other kAmbient, kDiffuse and a tinted light: where neither shader shadows (nor
+        # could for any accepted bias: the reference's 0.01 shadows part of that band)
+        open_cone = m.ref_lit & ~m.student_shadow
         diff = metrics.abs_diff(ev.student.at("scaled", pose), ref.at("scaled", pose))
         if int(open_cone.sum()) >= MIN_PX:
             err["scaled"][0] += metrics.masked_mean(diff, open_cone)

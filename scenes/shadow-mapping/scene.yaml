@@ -62,6 +62,9 @@ poses:
   cameras:
     front: {eye: [0.0, 3.2, 7.0], target: [0.0, 1.0, -3.0]}
     side:  {eye: [-3.6, 2.8, 6.2], target: [0.4, 1.0, -3.2]}
+    # close to the letters' feet, where a bias too large (above the lab's 0.005-0.02) lifts the
+    # shadow off the floor: at the others' distance that strip is a few pixels wide
+    contact: {eye: [1.6, 1.2, -2.0], target: [0.5, 0.2, -3.6]}
   lights:
     front-right: {pos: [2.4, 2.8, 2.2], target: [-0.8, 0.6, -4.2]}
     front-left:  {pos: [-2.8, 2.6, 1.8], target: [0.9, 0.6, -4.2]}
@@ -69,6 +72,16 @@ poses:
     # aimed above the logo: its shadow falls in the cone's fringe (between the inner and the
     # outer angle), where no other light puts a shadow
     fringe:      {pos: [2.4, 2.8, 2.2], target: [1.0, 2.5, -4.2]}
+  canonical:
+    - [front, front-right]
+    - [side, front-right]
+    - [front, front-left]
+    - [side, front-left]
+    - [front, high]
+    - [side, high]
+    - [front, fringe]
+    - [side, fringe]
+    - [contact, high]
   stress:
     - name: light-grazing-floor
       camera: {eye: [0.0, 3.2, 7.0], target: [0.0, 1.0, -3.0]}

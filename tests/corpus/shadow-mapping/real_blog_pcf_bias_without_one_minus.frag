@@ -1,9 +1,8 @@
-// expect: pass
-// known: shadow_placement fails at IoU 0.945 (< 0.95) under the high light, where the bias of 0.034 (outside the lab's 0.005-0.02) visibly shrinks the floor shadow at the letters' feet; from the renders the grader looks right and this expectation wrong, but the case sits on the threshold, so it stays recorded here rather than moved
-// fails-exactly:
+// expect: fail
+// fails-exactly: shadow_placement
 // diagnosis: none
 // source: a LearnOpenGL-derived shader with Chinese comments in a public GitHub repository (stored corpus file id 17430552223) — its PCF() function pasted into student_templates/shadow_mapping.frag, renamed only: DepthMap->shadowMap, normalWS->worldNormal, lightDirection->lightDir (the same meaning: the direction the light travels), fragPosLightSpace->lightClipPos; coord.z (its depth) -> viewPosLight.z / xMaxDepth; its "visibility = 1.0 - PCF(shadowCoord)" applied to the template's diffuse (its own main only displays the visibility); kept: bias = max(0.05 * (-dot(normalWS, lightDirection)), 0.005) (the "1.0 -" of LearnOpenGL's slope bias lost), 3x3 PCF
-// note: a real slip that makes the bias largest (0.04) on surfaces facing the light; in this scene the logo's shadow on the back wall lies ~0.07 (xMaxDepth units) behind the occluder and the floor bias stays <= 0.034, so only a sliver at the letters' feet is lost.: graded on what it renders, it passes
+// note: a real slip that makes the bias largest (0.05) on surfaces facing the light, up to 0.034 on the floor under the high light: outside the lab's 0.005-0.02, and it lifts the shadow off the floor at the letters' feet (seen from close by, the contact pose); it must fail shadow_placement with the bias named (issue 10 item 11)
 #version 330 core
 
 in vec3 worldPos;

@@ -210,13 +210,8 @@ MISTAKES = [
     for ex in EXERCISES
     for m in load_mistakes(ex)
 ]
-#: Open disagreements, with why. The highlight's shape (specular) and its motion
-#: (specular_view_dependent) both follow the view vector and the reflection: a mistake in one
-#: fails the other on its own as well; the diagnosis names the right one.
-KNOWN = {
-    ("normal-mapping", "mistake view-vector-constant"): "a constant view vector also gives "
-    "the highlight the wrong shape: specular fails on its own",
-}
+#: Open disagreements, with why (none at present; an entry fails once the grader agrees).
+KNOWN: dict[tuple[str, str], str] = {}
 CASES = CLASSES + MISTAKES
 
 

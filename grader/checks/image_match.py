@@ -36,9 +36,11 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     scores = [float(v) for v in metrics.ssim_many(mine, theirs)]  # all poses in one pass
     worst = int(np.argmin(scores))
     value = float(np.mean(scores))
+    # a reading is worth naming where it is what the picture matches, not on a failure
+    shown = best if value >= params["pass"] else best.partition(", ")[0]
     return Measure(
         value,
-        f"mean SSIM {value:.3f} to {reference_phrase(best)} over {len(scores)} poses "
+        f"mean SSIM {value:.3f} to {reference_phrase(shown)} over {len(scores)} poses "
         f"(lowest {scores[worst]:.3f} at {ev.canonical[worst].name})",
         {
             "reference": best,

@@ -15,6 +15,7 @@ the best of them under the scene's correct readings (an un-normalised normal, te
 
 from __future__ import annotations
 
+import itertools
 from typing import Any
 
 import numpy as np
@@ -96,6 +97,53 @@ def _model(ev: Evidence, name: str) -> dict[str, float]:
     return out
 
 
+#: The student's specular changes less than this share of the reference's between cameras
+#: (the rest is how each view samples the relief within a cell: about 0.4 for a constant v).
+STAYS_PUT = 0.5
+#: Two views that share fewer surface cells than this say nothing.
+MIN_CELLS = 200
+#: Surface cells (world units) in which two views' specular values are compared.
+CELL = 0.05
+
+
+def _cells(ev: Evidence, renders: Any, pose: Pose) -> tuple[np.ndarray, np.ndarray]:
+    """The specular-only render's mean luminance per surface cell (ids sorted)."""
+    cov = ev.covered(pose)
+    pos = ev.gbuffer[pose.name][..., :3][cov]
+    q = np.floor(pos / CELL).astype(np.int64) + (1 << 20)
+    ids = (q[:, 0] << 42) | (q[:, 1] << 21) | q[:, 2]
+    lum = metrics.finite(renders.at("specular", pose))[..., :3][cov] @ metrics.LUMA
+    cells, inverse = np.unique(ids, return_inverse=True)
+    sums = np.bincount(inverse, weights=lum, minlength=len(cells))
+    counts = np.bincount(inverse, minlength=len(cells))
+    return cells, sums / np.maximum(counts, 1)
+
+
+def _stays_put(ev: Evidence) -> bool:
+    """Whether the student's highlight is fixed on the surface whatever the camera: the same
+    surface points keep their specular value between cameras of one light, where the
+    reference's change (its highlight moves)."""
+    name = next(iter(ev.refs))
+    groups: dict[tuple[float, ...], list[Pose]] = {}
+    for pose in ev.canonical:
+        groups.setdefault(pose.light, []).append(pose)
+    mine = theirs = 0.0
+    for poses in groups.values():
+        for a, b in itertools.pairwise(poses):
+            (ca, va), (cb, vb) = _cells(ev, ev.student, a), _cells(ev, ev.student, b)
+            common, ia, ib = np.intersect1d(ca, cb, return_indices=True)
+            if len(common) < MIN_CELLS:
+                continue
+            mine += float(np.abs(va[ia] - vb[ib]).mean())
+            (ra, rva), (rb, rvb) = (
+                ev.once(("spec_cells", name, p.name), lambda p=p: _cells(ev, ev.refs[name], p))
+                for p in (a, b)
+            )
+            _, ja, jb = np.intersect1d(ra, rb, return_indices=True)
+            theirs += float(np.abs(rva[ja] - rvb[jb]).mean()) if len(ja) else 0.0
+    return theirs > 0 and mine < STAYS_PUT * theirs
+
+
 def _strength(r: dict[str, float], variant: str) -> float:
     return max(
         *(abs(r[f"{variant}_weight_{c}"] - 1.0) for c in "rgb"),
@@ -128,7 +176,11 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     found = max(w1) >= 0.1 or max(w2) >= 0.1
     # the highlight's shape follows the normal: when that is wrong, the failure is normal_map's
     # (a normal that is not decoded can also leave no highlight at all)
-    needs = ("normal_map",)
+    needs: tuple[str, ...] = ("normal_map",)
+    if value > params["pass"] and found and _stays_put(ev):
+        # a highlight fixed on the surface whatever the camera: the view vector is constant,
+        # which also gives it another shape; the cause is specular_view_dependent's to name
+        needs = ("normal_map", "specular_view_dependent")
     if value <= params["pass"]:
         msg = f"specular term matches {reference_phrase(best)} (error {value:.3f})"
     elif not found:

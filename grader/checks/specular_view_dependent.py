@@ -54,24 +54,35 @@ def _centroid(
     return metrics.weighted_centroid(ev.gbuffer[pose.name][..., :3], weights)
 
 
+def student_centroid(ev: Evidence, pose: Pose, models: tuple[str, ...]) -> np.ndarray | None:
+    """The student's highlight centre at a pose, once per submission."""
+    key = ("student_centroid", pose.name, models)
+    if key not in ev.cache:
+        ev.cache[key] = _centroid(ev, ev.student, pose, models)
+    found: np.ndarray | None = ev.cache[key]
+    return found
+
+
+def reference_centroid(ev: Evidence, name: str, pose: Pose) -> np.ndarray | None:
+    """A reference's (or reading's) highlight centre at a pose, once per Grader."""
+    found: np.ndarray | None = ev.once(
+        ("centroid", name, pose.name), lambda: _centroid(ev, ev.reference(name), pose)
+    )
+    return found
+
+
 def _motion(
     ev: Evidence, groups: dict[tuple[float, ...], list[Pose]], models: tuple[str, ...]
 ) -> tuple[dict[str, tuple[float, float]], list[str]]:
     """Per model: how far the student's highlight motion is from its (relative error) and its
     own motion; and the poses where the student shows no highlight."""
-    student = {p.name: _centroid(ev, ev.student, p, models) for p in ev.canonical}
+    student = {p.name: student_centroid(ev, p, models) for p in ev.canonical}
     missing = [n for n, c in student.items() if c is None]
     results = {}
     for name in models:
-        ref = ev.reference(name)
         err = motion = 0.0
         for poses in groups.values():
-            rc = {
-                p.name: ev.once(
-                    ("centroid", name, p.name), lambda p=p, ref=ref: _centroid(ev, ref, p)
-                )
-                for p in poses
-            }
+            rc = {p.name: reference_centroid(ev, name, p) for p in poses}
             for a, b in itertools.combinations(poses, 2):
                 ra, rb = rc[a.name], rc[b.name]
                 sa, sb = student[a.name], student[b.name]

@@ -247,6 +247,11 @@ def check(
     type=click.Path(path_type=Path, dir_okay=False),
     help="Moodle's exported grading worksheet (CSV) to fill in.",
 )
+@click.option(
+    "--overwrite",
+    is_flag=True,
+    help="Replace grades and comments already entered in the worksheet (default: keep them).",
+)
 @_grading_options(timeout=BATCH_TIMEOUT, what="one submission counts as too slow")
 @click.option(
     "--progress/--no-progress",
@@ -259,6 +264,7 @@ def batch(
     out: Path,
     jobs: int | None,
     worksheet: Path | None,
+    overwrite: bool,
     timeout: float,
     size: int,
     rubric: Path | None,
@@ -273,6 +279,7 @@ def batch(
         settings=Settings(exercise=exercise, size=size, rubric=rubric, timeout=timeout),
         jobs=jobs,
         worksheet=worksheet,
+        overwrite=overwrite,
         progress=progress,
     )
     if result.regrade_reason:

@@ -250,3 +250,55 @@ def test_progress_bar_and_plain_lines() -> None:
     assert "ETA" in lines[1], lines
     assert Progress.auto(1, None, io.StringIO())._bar is None  # not a terminal: plain lines
     assert Progress.auto(1, False, io.StringIO())._bar is None
+
+
+def test_worksheet_rows_a_person_filled_in_are_kept_unless_overwrite(tmp_path: Path) -> None:
+    """Issue 11 item 2, end to end: the batch keeps a TA's hand-entered grade and comment,
+    lists the row in the summary, and replaces it only with overwrite."""
+    download = make_zip(
+        tmp_path / "download.zip",
+        {
+            "Ana Kovačević_100001_assignsubmission_file/nm.frag": shader("ana", score=40),
+            "Ivan Đurić_100002_assignsubmission_file/nm.frag": shader("ivan", score=80),
+        },
+    )
+    worksheet = tmp_path / "worksheet.csv"
+    worksheet.write_text(
+        "Identifier,Full name,Email address,Status,Grade,Maximum Grade,Grade can be changed,"
+        "Last modified (submission),Online text,Last modified (grade),Feedback comments\n"
+        "Participant 100001,Ana Kovačević,ana@fer.hr,Submitted for grading,9.00,10.00,Yes,"
+        "-,,-,Graded by hand\n"
+        "Participant 100002,Ivan Đurić,ivan@fer.hr,Submitted for grading,,10.00,Yes,-,,-,\n",
+        encoding="utf-8",
+    )
+    kept_out, new_out = tmp_path / "kept", tmp_path / "new"
+    res = run_batch(
+        path=download,
+        out=kept_out,
+        settings=NM,
+        worksheet=worksheet,
+        progress=False,
+        factory=FAKE,
+    )
+    grades = (kept_out / "grades.csv").read_text(encoding="utf-8").splitlines()
+    assert grades[1].split(",")[4] == "9.00" and grades[1].endswith("Graded by hand"), grades[1]
+    scores = {
+        r["student"]["participant"]: r["score"]
+        for r in json.loads((kept_out / "results.json").read_text(encoding="utf-8"))["submissions"]
+    }
+    assert grades[2].split(",")[4] == f"{scores['100002'] / 10:.2f}", grades[2]
+    assert any("100001" in w and "kept" in w for w in res.worksheet_warnings), res
+    summary = (kept_out / "summary.md").read_text(encoding="utf-8")
+    assert "Worksheet rows kept" in summary and "Participant 100001" in summary, summary
+
+    run_batch(
+        path=download,
+        out=new_out,
+        settings=NM,
+        worksheet=worksheet,
+        overwrite=True,
+        progress=False,
+        factory=FAKE,
+    )
+    grades = (new_out / "grades.csv").read_text(encoding="utf-8").splitlines()
+    assert grades[1].split(",")[4] == f"{scores['100001'] / 10:.2f}" != "9.00", grades[1]

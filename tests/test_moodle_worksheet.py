@@ -227,7 +227,7 @@ def test_english_worksheet_round_trip_is_byte_exact(
 ) -> None:
     rows = _en_rows()
     original = _write(EN, rows, quoting=quoting, newline=newline, bom=bom)
-    res = fill_worksheet(original, REPORTS)
+    res = fill_worksheet(original, REPORTS, overwrite=True)
     want = _write(EN, _expected(rows, 4, 10, GRADES_10), quoting=quoting, newline=newline, bom=bom)
     assert res.data == want, res.data.decode()[:600]
     assert res.columns["grade"] == "Grade" and res.columns["feedback"] == "Feedback comments"
@@ -241,7 +241,9 @@ def test_english_worksheet_round_trip_is_byte_exact(
 def test_grades_scale_to_each_rows_maximum() -> None:
     rows = _en_rows(maxgrade="20.00")
     rows[2][5] = "7"  # a row whose maximum has no decimals
-    res = fill_worksheet(_write(EN, rows, quoting=csv.QUOTE_MINIMAL, newline="\n"), REPORTS)
+    res = fill_worksheet(
+        _write(EN, rows, quoting=csv.QUOTE_MINIMAL, newline="\n"), REPORTS, overwrite=True
+    )
     got = {r[0]: r[4] for r in csv.reader(io.StringIO(res.data.decode()))}
     assert got["Participant 123456"] == "12.50", got  # 62.5 % of 20
     assert got["Participant 123457"] == "13.33", got  # 66.65 % of 20 = 13.33
@@ -279,7 +281,7 @@ def test_localized_german_worksheet() -> None:
         for r in _en_rows(maxgrade="10,00")
     ]
     original = _write(DE, rows, quoting=csv.QUOTE_MINIMAL, newline="\n")
-    res = fill_worksheet(original, REPORTS)
+    res = fill_worksheet(original, REPORTS, overwrite=True)
     grades = {k: v.replace(".", ",") for k, v in GRADES_10.items()}
     want = _write(DE, _expected(rows, 4, 9, grades), quoting=csv.QUOTE_MINIMAL, newline="\n")
     assert res.data == want, res.data.decode()[:500]
@@ -309,7 +311,7 @@ def test_unknown_language_is_recognised_by_structure() -> None:
         for r in _en_rows()
     ]
     original = _write(XX, rows, quoting=csv.QUOTE_MINIMAL, newline="\n", delimiter=";")
-    res = fill_worksheet(original, REPORTS)
+    res = fill_worksheet(original, REPORTS, overwrite=True)
     grades = {k: v.replace(".", ",") for k, v in GRADES_10.items()}
     want = _write(
         XX, _expected(rows, 3, None, grades), quoting=csv.QUOTE_MINIMAL, newline="\n", delimiter=";"
@@ -322,7 +324,7 @@ def test_unknown_language_is_recognised_by_structure() -> None:
     ), res.columns
     assert any("no Feedback comments column" in w for w in res.warnings), res.warnings
     # Naming the feedback column fills it too.
-    res = fill_worksheet(original, REPORTS, columns={"feedback": "Komentari"})
+    res = fill_worksheet(original, REPORTS, columns={"feedback": "Komentari"}, overwrite=True)
     want = _write(
         XX, _expected(rows, 3, 8, grades), quoting=csv.QUOTE_MINIMAL, newline="\n", delimiter=";"
     )
@@ -333,7 +335,7 @@ def test_cp1250_worksheet_keeps_its_encoding() -> None:
     rows = _en_rows()
     text = _write(EN, rows, quoting=csv.QUOTE_MINIMAL, newline="\r\n").decode("utf-8")
     original = text.encode("cp1250")
-    res = fill_worksheet(original, REPORTS)
+    res = fill_worksheet(original, REPORTS, overwrite=True)
     out = res.data.decode("cp1250")
     assert out.splitlines()[0] == text.splitlines()[0]
     assert "Ana Kovačević" in out and "6.25" in out
@@ -366,3 +368,23 @@ def test_feedback_comment_has_the_numbers_and_escapes() -> None:
     assert "62.5 / 100" in text and "specular: 0/15" in text, text
     assert "&quot;peak&quot; 0.02 &lt; 0.5" in text, text
     assert "\n" not in text
+
+
+def test_grades_and_comments_a_person_entered_are_kept() -> None:
+    """Issue 11 item 2: a hand-entered 9.00 with a comment became the grader's 0.00."""
+    rows = _en_rows()
+    rows[0][4], rows[0][10] = "9.00", "Checked by hand: the shadows are fine, see the video."
+    original = _write(EN, rows, quoting=csv.QUOTE_MINIMAL, newline="\n")
+    res = fill_worksheet(original, REPORTS)
+    got = {r[0]: (r[4], r[10]) for r in csv.reader(io.StringIO(res.data.decode()))}
+    assert got["Participant 123456"] == (rows[0][4], rows[0][10]), got["Participant 123456"]
+    assert got["Participant 123457"][0] == "3.00", "a grade entered earlier is kept too"
+    assert got["Participant 123458"][0] == "10.00", "an empty row is filled"
+    kept = " ".join(res.kept)
+    assert "123456" in kept and "grade and comment" in kept and "9.00" in kept, res.kept
+    assert "123457" in kept and "--overwrite" in kept, res.kept
+    assert res.filled == ["Participant 123458"], res.filled
+
+    again = fill_worksheet(original, REPORTS, overwrite=True)
+    got = {r[0]: r[4] for r in csv.reader(io.StringIO(again.data.decode()))}
+    assert got["Participant 123456"] == "6.25" and again.kept == [], (got, again.kept)

@@ -37,8 +37,10 @@ def write_outputs(
     worksheet: Path | None,
     layout: str,
     warnings: Sequence[str],
+    overwrite: bool = False,
 ) -> tuple[dict[str, Path], list[str]]:
-    """Write every cohort file; returns their paths and the worksheet's warnings."""
+    """Write every cohort file; returns their paths and the worksheet's warnings.
+    ``overwrite``: replace grades and comments already entered in the worksheet."""
     from grader.report import gradescope, junit, moodle, summary
 
     paths: dict[str, Path] = {"reports": out / "reports", "html": out / "html"}
@@ -54,15 +56,18 @@ def write_outputs(
 
     paths["grades"] = out / "grades.csv"
     ws_warnings: list[str] = []
+    kept: list[str] = []
     if worksheet is not None:
         try:
-            filled = moodle.fill_worksheet(Path(worksheet).read_bytes(), rs)
+            filled = moodle.fill_worksheet(Path(worksheet).read_bytes(), rs, overwrite=overwrite)
         except moodle.WorksheetError as exc:
             raise GraderError(f"{worksheet}: {exc}") from exc
         atomic_write(paths["grades"], filled.data)
+        kept = filled.kept
         ws_warnings = [
             *filled.warnings,
             *filled.skipped,
+            *filled.kept,
             *(
                 f"participant {p} has a report but no row in the worksheet"
                 for p in filled.not_in_worksheet
@@ -86,9 +91,9 @@ def write_outputs(
     atomic_write(paths["junit"], junit.to_junit(rs, name=f"shader-grader {exercise}"))
     cl = [c.to_dict() for c in clusters]
     paths["summary_md"] = out / "summary.md"
-    atomic_write(paths["summary_md"], summary.summary_markdown(rs, clusters=cl))
+    atomic_write(paths["summary_md"], summary.summary_markdown(rs, clusters=cl, kept=kept))
     paths["summary_html"] = out / "summary.html"
-    atomic_write(paths["summary_html"], summary.summary_html(rs, clusters=cl))
+    atomic_write(paths["summary_html"], summary.summary_html(rs, clusters=cl, kept=kept))
     paths["batch"] = out / "batch.json"
     about = {
         "exercise": exercise,

@@ -155,6 +155,7 @@ def run_batch(
     settings: Settings,
     jobs: int | None = None,
     worksheet: Path | None = None,
+    overwrite: bool = False,
     progress: bool | None = None,
     factory: str = DEFAULT_FACTORY,
 ) -> BatchResult:
@@ -162,7 +163,9 @@ def run_batch(
 
     ``settings.timeout``: seconds one submission may take before its worker is killed (the
     CLI's default for a batch is ``grader.settings.BATCH_TIMEOUT``). ``jobs``: worker processes
-    (default: the usable cores). ``progress``: True a bar, False plain lines, None a bar on a
+    (default: the usable cores). ``overwrite``: replace the grades and comments a person already
+    entered in ``worksheet`` (by default those rows are kept and listed). ``progress``: True a
+    bar, False plain lines, None a bar on a
     terminal. ``factory``: ``"module:Name"`` or ``"/file.py:Name"``, called as
     ``factory(settings)`` in each worker. Raises GraderError when called wrongly.
     """
@@ -187,6 +190,7 @@ def run_batch(
                 worksheet=worksheet,
                 layout=found.layout,
                 warnings=found.warnings,
+                overwrite=overwrite,
             )
         finally:
             shutil.rmtree(out / ".work", ignore_errors=True)

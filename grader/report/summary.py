@@ -69,9 +69,13 @@ def _md_cell(text: str) -> str:
 
 
 def summary_markdown(
-    reports: Iterable[Report | Mapping[str, Any]], *, clusters: Sequence[Mapping[str, Any]] = ()
+    reports: Iterable[Report | Mapping[str, Any]],
+    *,
+    clusters: Sequence[Mapping[str, Any]] = (),
+    kept: Sequence[str] = (),
 ) -> str:
-    """Markdown for a CI job summary (``$GITHUB_STEP_SUMMARY``)."""
+    """Markdown for a CI job summary (``$GITHUB_STEP_SUMMARY``). ``kept``: worksheet rows
+    left as a person filled them in."""
     rs = _reports(reports)
     st = BatchStats.of(rs)
     exercise = rs[0].exercise if rs else ""
@@ -108,6 +112,9 @@ def summary_markdown(
     if amb:
         lines += ["", "## Ambiguous picks (check which file was graded)", ""]
         lines += [f"- {who}: {pick}" for who, pick in amb]
+    if kept:
+        lines += ["", "## Worksheet rows kept (a grade or comment was already entered)", ""]
+        lines += [f"- {_md_cell(row)}" for row in kept]
     if clusters:
         lines += ["", "## Look-alike submissions (for a human look)", ""]
         for cluster, members in zip(clusters, _members(clusters, _key_names(rs)), strict=True):
@@ -119,7 +126,10 @@ def summary_markdown(
 
 
 def summary_html(
-    reports: Iterable[Report | Mapping[str, Any]], *, clusters: Sequence[Mapping[str, Any]] = ()
+    reports: Iterable[Report | Mapping[str, Any]],
+    *,
+    clusters: Sequence[Mapping[str, Any]] = (),
+    kept: Sequence[str] = (),
 ) -> str:
     """A self-contained HTML page (inline CSS and SVG, no scripts, no external files)."""
     rs = _reports(reports)
@@ -130,4 +140,5 @@ def summary_html(
         statuses=STATUSES,
         ambiguous=_ambiguous(rs),
         clusters=list(zip(clusters, _members(clusters, _key_names(rs)), strict=True)),
+        kept=list(kept),
     )

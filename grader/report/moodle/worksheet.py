@@ -191,6 +191,8 @@ class FillResult:
     not_in_worksheet: list[str] = field(default_factory=list)
     #: Rows left untouched on purpose (internal error, scale grading), with why.
     skipped: list[str] = field(default_factory=list)
+    #: Rows whose grade or comment a person had entered: kept unless ``overwrite``.
+    kept: list[str] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
 
 
@@ -270,16 +272,23 @@ def _find_columns(
     return cols, warnings
 
 
+#: What an exported worksheet holds in a cell nobody has filled in.
+EMPTY_CELLS = ("", "-")
+
+
 def fill_worksheet(
     worksheet: bytes,
     reports: Iterable[Report | Mapping[str, Any]],
     *,
     columns: Mapping[str, str] | None = None,
+    overwrite: bool = False,
 ) -> FillResult:
     """Fill Grade and Feedback comments of an exported worksheet; keep everything else.
 
     ``reports`` are matched to rows by participant id (the number in ``Identifier``).
     ``columns`` may name columns explicitly (roles: identifier, grade, maxgrade, feedback).
+    A row whose grade or comment is already filled in (a TA's hand-entered 9.00) is kept as
+    it is, and listed in ``kept``, unless ``overwrite``: importing the sheet would replace it.
     """
     text, encoding = _decode(worksheet)
     delim = _delimiter(text)
@@ -319,6 +328,18 @@ def fill_worksheet(
         if gi >= len(rec):
             result.skipped.append(f"{rec[idx].value}: the row has no Grade cell")
             continue
+        fi = cols.get("feedback")
+        entered = [
+            what
+            for what, i in (("grade", gi), ("comment", fi))
+            if i is not None and i < len(rec) and rec[i].value.strip() not in EMPTY_CELLS
+        ]
+        if entered and not overwrite:
+            result.kept.append(
+                f"{rec[idx].value}: {' and '.join(entered)} already entered "
+                f"({rec[gi].value.strip() or 'no grade'}), row kept (--overwrite replaces it)"
+            )
+            continue
         grade_text: str | None = None
         mi = cols.get("maxgrade")
         mx = _NUMBER.match(rec[mi].value) if mi is not None and mi < len(rec) else None
@@ -342,7 +363,6 @@ def fill_worksheet(
         if grade_text is not None:
             f = rec[gi]
             edits.append((f.start, f.end, _quote(grade_text, delim, f.quoted)))
-        fi = cols.get("feedback")
         if fi is not None and fi < len(rec):
             f = rec[fi]
             edits.append((f.start, f.end, _quote(feedback_comment(report), delim, f.quoted)))

@@ -262,3 +262,15 @@ def test_matrix_agreement_is_printed(capsys: pytest.CaptureFixture[str]) -> None
             f"\none-deviation matrix: {agree} of {len(_seen)} deviations fail exactly their own checks"
         )
     assert agree >= len(_seen) - len(KNOWN), f"{agree} of {len(_seen)} agree"
+
+
+@pytest.mark.parametrize(
+    "name", ["normal map ignored on the top face", "tangent flipped on the top face"]
+)
+def test_a_frame_wrong_on_one_face_is_named_with_that_face(
+    graders: dict[str, Grader], name: str
+) -> None:
+    dev = next(d for d in CLASSES if d.name == name)
+    report = graders[dev.exercise].grade(source=dev.source.encode(), submission="dev.frag").report
+    check = next(c for c in report.checks if c.id == "normal_map")
+    assert "on the +y face" in check.message, check.message

@@ -45,10 +45,13 @@ RELIEF_HIGHLIGHT = 0.01
 #: Above this share of pixels with negative light the measure depends on base_lighting's
 #: clamp (the same bound base_lighting's pass threshold puts on it).
 NEGATIVE_SHARE = 0.05
-#: A face is judged on its own when the template's residual there is at least this share of
-#: all of it: a mistake confined to one face (a tangent frame wrong only there) would be
-#: diluted by the faces that are right.
-FACE_SHARE = 0.1
+#: A face is judged on its own (a mistake confined to one face, a tangent frame wrong only
+#: there, would be diluted by the faces that are right) where this many of its pixels count,
+#: over all poses ...
+FACE_PIXELS = 300
+#: ... and the template's residual there is at least this share of its mean (a face with no
+#: relief to show under any light says nothing).
+FACE_CONTRAST = 0.25
 
 
 def _residual(ev: Evidence, renders: RenderSet, pose: Pose, model: str) -> np.ndarray:
@@ -102,8 +105,9 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         return _sums(ev, {p.name: _residual(ev, ev.template, p, first) for p in ev.canonical})
 
     err_t, faces_t = ev.once(("nm_template_residual",), template)
-    judged = faces_t[0] >= FACE_SHARE * faces_t[0].sum()
     mean_t = faces_t[0] / np.maximum(faces_t[1], 1)
+    overall_t = faces_t[0].sum() / max(faces_t[1].sum(), 1)
+    judged = (faces_t[1] >= FACE_PIXELS) & (mean_t >= FACE_CONTRAST * overall_t)
 
     def judge(model: str) -> tuple[float, float, int]:
         res = {p.name: _residual(ev, ev.student, p, model) for p in ev.canonical}

@@ -193,10 +193,11 @@ def test_each_scene_builds_only_what_it_needs(renderers: Any) -> None:
     assert {"tangent", "bitangent"} <= set(nm.objects[0]["buffers"])
 
 
-def _broken_scene(tmp_path: Path, old: str, new: str) -> Path:
+def edited_scene(tmp_path: Path, old: str, new: str, exercise: str = "shadow-mapping") -> Path:
+    """A copy of a scene folder with one edit to its scene.yaml; returns the scenes root."""
     root = tmp_path / "scenes"
-    shutil.copytree(ROOT / "scenes" / "shadow-mapping", root / "shadow-mapping")
-    f = root / "shadow-mapping" / "scene.yaml"
+    shutil.copytree(ROOT / "scenes" / exercise, root / exercise)
+    f = root / exercise / "scene.yaml"
     text = f.read_text()
     assert old in text
     f.write_text(text.replace(old, new, 1))
@@ -217,7 +218,7 @@ def _broken_scene(tmp_path: Path, old: str, new: str) -> Path:
     ],
 )
 def test_scene_errors_name_file_and_key(tmp_path: Path, old: str, new: str, where: str) -> None:
-    root = _broken_scene(tmp_path, old, new)
+    root = edited_scene(tmp_path, old, new)
     with pytest.raises(ConfigError) as info:
         load_scene("shadow-mapping", root=root)
     assert "scene.yaml" in str(info.value) and where in str(info.value), str(info.value)

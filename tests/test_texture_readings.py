@@ -8,12 +8,12 @@ texels; an un-normalised decoded normal and texelFetch are correct readings of t
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
+from test_render import edited_scene
 
 from grader import geometry
 from grader.errors import ConfigError
@@ -115,16 +115,6 @@ def test_a_reading_swaps_the_marked_lines() -> None:
         reading_source(BLINN.read_text(), "no-such-reading", file=BLINN)
 
 
-def _scene_with(tmp_path: Path, old: str, new: str) -> Path:
-    root = tmp_path / "scenes"
-    shutil.copytree(ROOT / "scenes" / "normal-mapping", root / "normal-mapping")
-    f = root / "normal-mapping" / "scene.yaml"
-    text = f.read_text()
-    assert old in text
-    f.write_text(text.replace(old, new, 1))
-    return root
-
-
 @pytest.mark.parametrize(
     "old,new,where",
     [
@@ -139,5 +129,5 @@ def _scene_with(tmp_path: Path, old: str, new: str) -> Path:
 )
 def test_bad_readings_name_file_and_key(tmp_path: Path, old: str, new: str, where: str) -> None:
     with pytest.raises(ConfigError) as info:
-        load_scene("normal-mapping", root=_scene_with(tmp_path, old, new))
+        load_scene("normal-mapping", root=edited_scene(tmp_path, old, new, "normal-mapping"))
     assert "scene.yaml" in str(info.value) and where in str(info.value), str(info.value)

@@ -107,7 +107,16 @@ CELL = 0.05
 
 
 def _cells(ev: Evidence, renders: Any, pose: Pose) -> tuple[np.ndarray, np.ndarray]:
-    """The specular-only render's mean luminance per surface cell (ids sorted)."""
+    """The specular-only render's mean luminance per surface cell (ids sorted), once per
+    submission (a pose is in two consecutive pairs)."""
+    key = ("spec_cells", id(renders), pose.name)
+    if key not in ev.cache:
+        ev.cache[key] = _cells_of(ev, renders, pose)
+    found: tuple[np.ndarray, np.ndarray] = ev.cache[key]
+    return found
+
+
+def _cells_of(ev: Evidence, renders: Any, pose: Pose) -> tuple[np.ndarray, np.ndarray]:
     cov = ev.covered(pose)
     pos = ev.gbuffer[pose.name][..., :3][cov]
     q = np.floor(pos / CELL).astype(np.int64) + (1 << 20)
@@ -136,7 +145,7 @@ def _stays_put(ev: Evidence) -> bool:
                 continue
             mine += float(np.abs(va[ia] - vb[ib]).mean())
             (ra, rva), (rb, rvb) = (
-                ev.once(("spec_cells", name, p.name), lambda p=p: _cells(ev, ev.refs[name], p))
+                ev.once(("spec_cells", name, p.name), lambda p=p: _cells_of(ev, ev.refs[name], p))
                 for p in (a, b)
             )
             _, ja, jb = np.intersect1d(ra, rb, return_indices=True)

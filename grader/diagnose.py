@@ -20,6 +20,7 @@ from grader.references import load_sets, reference_files, render_set, save_sets
 from grader.render import Renderer, ShaderBuildError
 from grader.report.model import Diagnosis
 from grader.scene import Pose, Scene
+from grader.tone import ToneCurve
 
 #: Which isolation variants the distances use: the full image, and for normal mapping the
 #: diffuse-only and specular-only renders, so a diffuse bug and a specular bug are told apart.
@@ -103,11 +104,12 @@ class Diagnoser:
             self.r.release_program(prog)
         return sets
 
-    def distances(self, prepared: Prepared) -> dict[str, float]:
+    def distances(self, prepared: Prepared, tone: ToneCurve | None = None) -> dict[str, float]:
         """Mean absolute difference over covered pixels, per known set (mistakes, references;
         pairs only of the PAIRS_OF nearest mistakes, or with one of the PAIRS_WITH nearest: a
         pair's two mistakes each explain part of the picture, so at least one is near on its
-        own, and comparing all pairs took 0.3 s)."""
+        own, and comparing all pairs took 0.3 s). The student's output curve ``tone`` is undone
+        first, as it is for the checks."""
         prog = self.r.program(prepared.glsl)
         try:
             student = render_set(
@@ -122,6 +124,8 @@ class Diagnoser:
             )
         finally:
             self.r.release_program(prog)
+        if tone is not None:
+            student = RenderSet({k: tone.invert(v) for k, v in student.items()})
         mine = np.stack([metrics.finite(student[k])[..., :3] for k in self.keys])[self.cover]
         singles = [n for n in self.names if not n.startswith("pair:")]
         dist = self._distances(mine, singles)
@@ -146,8 +150,15 @@ class Diagnoser:
         """One known mistake by name (the unchanged template is known without measuring)."""
         return [_diagnosis(m, language, 0.0, 0.0) for m in self.mistakes if m.id == mistake_id][:1]
 
-    def diagnose(self, prepared: Prepared, failed: set[str], language: str) -> list[Diagnosis]:
-        dist = self.distances(prepared)
+    def diagnose(
+        self,
+        prepared: Prepared,
+        failed: set[str],
+        language: str,
+        *,
+        tone: ToneCurve | None = None,
+    ) -> list[Diagnosis]:
+        dist = self.distances(prepared, tone)
         d_ref = min(d for n, d in dist.items() if n.startswith("reference:"))
         usable = [m for m in self.mistakes if not m.language or m.language == language]
         found: list[tuple[float, Mistake]] = []

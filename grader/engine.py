@@ -73,6 +73,22 @@ def _numpy_quiet(fn: F) -> F:
     return cast(F, quiet)
 
 
+def undo_tone(ev: Evidence) -> Evidence:
+    """The evidence with the student's output curve (gamma, a tone map) undone in their renders
+    (grader.tone): each check of a lighting term then measures that term, and base_lighting
+    names the curve. Only the normal-mapping exercise has the terms to tell a curve by; the
+    shadow checks compare the student's renders with each other, which a curve leaves alone."""
+    if ev.exercise != "normal-mapping":
+        return ev
+    from grader.checks import _nm
+
+    curve = _nm.tone_curve(ev)
+    if curve is None:
+        return ev
+    linear = RenderSet({k: curve.invert(v) for k, v in ev.student.items()})
+    return dataclasses.replace(ev, student=linear, output=ev.student, tone=curve, cache={})
+
+
 @dataclass(frozen=True)
 class Graded:
     """A report and, when asked for, the pictures that go with it."""
@@ -208,6 +224,7 @@ class Grader:
             fixed=fixed.derived,
             readings=fixed.readings,
         )
+        ev = undo_tone(ev)
         try:
             results = run_checks(ev, self.rubric, language=sub.language)
         except CheckCrashed as exc:  # our bug: no grade is better than a wrong one
@@ -231,7 +248,7 @@ class Grader:
             # a known mistake explains checks that fail on their own, not those it left
             # unmeasured (no specular yet is not a wrong view vector)
             own = {c.id for c in results if c.state == "failed"}
-            diagnoses = self.diagnoser().diagnose(prepared, own, sub.language)
+            diagnoses = self.diagnoser().diagnose(prepared, own, sub.language, tone=ev.tone)
             timings["diagnosis"] = time.perf_counter() - t
         shots: tuple[Picture, ...] = ()
         if pictures:

@@ -113,6 +113,38 @@ CLASSES = [
         ),
         frozenset(),
     ),
+    # an output curve is one deviation (base_lighting names it); every term is measured with
+    # it undone
+    Deviation(
+        "gamma curve on the output",
+        "normal-mapping",
+        _edit(
+            NM,
+            r"fragColor = vec4\(ambient \+ diffuse \+ specular, 1\.0\);",
+            "fragColor = vec4(pow(ambient + diffuse + specular, vec3(1.0 / 2.2)), 1.0);",
+        ),
+        frozenset({"base_lighting"}),
+    ),
+    Deviation(
+        "Reinhard tone map on the output, Phong",
+        "normal-mapping",
+        _edit(
+            PH,
+            r"fragColor = vec4\((.*)\);",
+            r"vec4 c = vec4(\1); fragColor = vec4(c.rgb / (c.rgb + vec3(1.0)), 1.0);",
+        ),
+        frozenset({"base_lighting"}),
+    ),
+    Deviation(
+        "exposure tone map on the output (LearnOpenGL HDR, exposure 1.0)",
+        "normal-mapping",
+        _edit(
+            NM,
+            r"fragColor = vec4\(ambient \+ diffuse \+ specular, 1\.0\);",
+            "fragColor = vec4(vec3(1.0) - exp(-(ambient + diffuse + specular) * 1.0), 1.0);",
+        ),
+        frozenset({"base_lighting"}),
+    ),
     # confined to the top (+y) face, which only the "top" light's poses show lit
     Deviation(
         "normal map ignored on the top face",

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from grader.scene import Pose, Scene
+from grader.tone import ToneCurve
 
 #: SPEC §4 order, which is also the report's order.
 ORDER = {
@@ -76,6 +77,15 @@ class Evidence:
     fixed: dict[tuple[Any, ...], Any] = field(default_factory=dict)
     #: the references under each correct reading of the handout (scene.yaml's readings)
     readings: dict[str, RenderSet] = field(default_factory=dict)
+    #: the student's output curve (gamma, a tone map), undone in ``student``; None: linear
+    tone: ToneCurve | None = None
+    #: what the student's shader output, before ``tone`` was undone (None: ``student`` itself)
+    output: RenderSet | None = None
+
+    @property
+    def shown(self) -> RenderSet:
+        """The student's renders as output (image_match, negative light): what a person sees."""
+        return self.output if self.output is not None else self.student
 
     def reference(self, name: str) -> RenderSet:
         """A reference or a reading by name."""

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from grader import geometry, metrics
+from grader import geometry, metrics, tone
 from grader.checks import Evidence, RenderSet
 from grader.scene import Pose
 
@@ -62,7 +62,7 @@ def negative_light(ev: Evidence) -> tuple[float, float, str]:
     key = ("negative_light",)
     if key not in ev.cache:
         share, low, where = 0.0, 0.0, ""
-        for (variant, pose_name), img in ev.student.items():
+        for (variant, pose_name), img in ev.shown.items():
             cov = ev.gbuffer[pose_name][..., 3] > 0.5
             px = metrics.finite(img)[..., :3][cov].min(axis=-1)
             if not len(px):
@@ -196,3 +196,37 @@ def fit(
     coef = np.matmul(inv, xty[:, :, None])[..., 0]
     fitted = np.matmul(x, coef[:, :, None])[..., 0].T  # (n, 3)
     return coef, obs, fitted
+
+
+#: The student's renders the output curve is estimated from, each with the reference's terms
+#: that make it, and whether it decides that there is a curve: the full render spans the
+#: light's range, the ambient and the highlight alone its dark end, where a gamma curve bends
+#: most and the other shininess of the specular check's second render is read. The highlight
+#: alone does not decide: there a shininess of the student's own is a power curve too.
+TONE_TERMS = {
+    "full": (("A", "D", "S", "L"), True),
+    "ambient": (("A",), True),
+    "specular": (("S",), False),
+}
+
+
+def tone_curve(ev: Evidence) -> tone.ToneCurve | None:
+    """The student's output curve (see grader.tone), from their renders at the canonical poses
+    against the reference's terms (both references' highlights: either model may be the
+    student's)."""
+    names = list(ev.refs)
+    observed: list[np.ndarray] = []
+    designs: list[np.ndarray] = []
+    references: list[list[np.ndarray]] = [[] for _ in names]
+    decides: list[bool] = []
+    for variant, (use, decide) in TONE_TERMS.items():
+        for pose in ev.canonical:
+            decides.append(decide)
+            cov = ev.covered(pose)
+            terms = [bases(ev, n, variant, pose) for n in names]
+            cols = [t[k] for k in use for t in (terms if k == "S" else terms[:1])]
+            designs.append(np.stack([c.T for c in cols], axis=-1))
+            observed.append(metrics.finite(ev.student.at(variant, pose))[..., :3][cov])
+            for renders, name in zip(references, names, strict=True):
+                renders.append(metrics.finite(ev.refs[name].at(variant, pose))[..., :3][cov])
+    return tone.estimate(observed, designs, references, decides)

@@ -11,7 +11,9 @@ model puts a highlight are left out, so a kSpecular the shader ignores does not 
   is not followed;
 - colour: the diffuse term is albedo * lightColor times a scalar (the Lambert factor);
 - negative: the share of the cube's pixels with a colour below zero in any render (an
-  unclamped n.l), which the display shows as black and no fit of shapes notices.
+  unclamped n.l), which the display shows as black and no fit of shapes notices;
+- tone: an output curve (gamma correction, a tone map: grader.tone) bends all light; every
+  other part, and every other check, measures the renders with it undone.
 The worst one counts.
 """
 
@@ -143,9 +145,17 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     parts["light_colour"] = float(np.ptp(d_rel) / max(float(np.mean(np.abs(d_rel))), 1e-6))
     negative, lowest, where = _nm.negative_light(ev)
     parts["negative"] = negative
+    if ev.tone is not None:  # the other parts were measured with it undone
+        parts["tone"] = ev.tone.bend
     worst = metrics.worst(parts, higher_is_better=False)
     value = parts[worst]
     text, hint = _explain(worst, a_rel, d_rel)
+    if worst == "tone" and ev.tone is not None:
+        text = (
+            f"the colour goes through {ev.tone.name} before it is output (it bends the light "
+            f"by {ev.tone.bend:.0%} of its range); the other checks measured your terms with "
+            "that curve undone"
+        )
     if worst == "negative":
         text = (
             f"the colour is below zero on {negative:.0%} of the cube's pixels (down to "
@@ -163,6 +173,8 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     )
     if value > params["pass"]:
         message += f"; {text}"
+    if ev.tone is not None and worst != "tone":
+        message += f"; the colour also goes through {ev.tone.name} before it is output"
     return Measure(
         value,
         message,
@@ -201,6 +213,12 @@ def _explain(worst: str, a_rel: np.ndarray, d_rel: np.ndarray) -> tuple[str, str
             "",
             "Clamp the Lambert factor: kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor "
             "(and in the specular term, pow(max(dot(n, h), 0.0), shininess)).",
+        )
+    if worst == "tone":
+        return (
+            "",
+            "Output ambient + diffuse + specular as they are: remove the gamma correction or "
+            "tone map at the end of the shader (the lab's renders are linear).",
         )
     if worst == "ambient":
         return (

@@ -16,19 +16,17 @@ HINT = (
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     worst, where, bad_renders = 0.0, "", 0
-    for (variant, pose), img in ev.student.items():
+    for (variant, pose), img in ev.shown.items():
         share = metrics.nonfinite_share(img)
         if share > 0:
             bad_renders += 1
             if share > worst:
                 worst, where = share, f"pose {pose}, {variant} render"
     if bad_renders == 0:
-        return Measure(
-            0.0, f"all {len(ev.student)} renders are finite", {"renders": len(ev.student)}
-        )
+        return Measure(0.0, f"all {len(ev.shown)} renders are finite", {"renders": len(ev.shown)})
     return Measure(
         worst,
-        f"NaN/Inf in {bad_renders} of {len(ev.student)} renders; worst {worst:.2%} of the "
+        f"NaN/Inf in {bad_renders} of {len(ev.shown)} renders; worst {worst:.2%} of the "
         f"pixels at {where}",
-        {"renders": len(ev.student), "bad_renders": bad_renders, "worst_share": worst},
+        {"renders": len(ev.shown), "bad_renders": bad_renders, "worst_share": worst},
     )

@@ -22,7 +22,7 @@ HINT = "Run with --html report.html and compare your renders with the reference 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     best = closest_reference(ev, readings=True)
     mine = np.stack(
-        [np.clip(metrics.luminance(ev.student.at("full", p)), 0, 1) for p in ev.canonical]
+        [np.clip(metrics.luminance(ev.shown.at("full", p)), 0, 1) for p in ev.canonical]
     )
     theirs = ev.once(
         ("luma", best),

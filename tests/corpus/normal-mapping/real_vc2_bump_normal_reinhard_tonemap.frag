@@ -1,6 +1,5 @@
 // expect: fail
-// known: the tone curve makes the renders non-linear: normal_map's fit cannot absorb it and fails, and specular is then not measured
-// fails-exactly: base_lighting, specular, image_match
+// fails-exactly: base_lighting, image_match
 // diagnosis: none
 // source: github.com/p3nrose/VC2 Praktikum_ShaderProgramming/shader/bump_normal.frag (renamed as in real_vc2_bump_normal_tangent_space.frag) with the tone-mapping lines of LearnOpenGL src/5.advanced_lighting/6.hdr/6.hdr.fs appended to its output: "vec3 result = hdrColor / (hdrColor + vec3(1.0));" (its Reinhard branch) then "result = pow(result, vec3(1.0 / gamma));" with const float gamma = 2.2
 // note: tone mapping + gamma pasted from an HDR post-process into the lighting shader: the normal mapping and Blinn-Phong underneath are correct, but the output is no longer the linear colour SPEC 2 asks for (ambient 0.15 becomes ~0.34, highlights are compressed)

@@ -1,5 +1,5 @@
 // expect: fail
-// known: the gamma curve makes the renders non-linear: normal_map fails and the specular checks are reported not measured because of it
+// known: normal_map fails and the specular checks are reported not measured because of it: the gamma curve is not found (grader/tone.py) because under it the light falls off with 1/d^2 and the view vector is the eye-at-origin one, so no curve of the reference's terms explains the render (curve residual 0.93 of the linear fit's; a curve alone is found and undone)
 // fails-exactly: base_lighting, specular, specular_view_dependent, image_match
 // diagnosis: eye-at-origin, shininess-ignored, specular-without-kspecular
 // source: the GLSL sample of Wikipedia's "Blinn-Phong reflection model" article as extended with a normal map in a public GitHub repository (stored corpus file id 18324847439: "const float screenGamma = 2.2; ... normal = normalize(TBN * normal); ... viewDir = normalize(-vertPos)") — renamed only: vertPos->worldPos, texCoord->uv, TBN->mat3(worldTangent, worldBitangent, worldNormal), diffuseTexture->diffuseMap, its local "vec3 lightPos = vec3(0, 0, 2);" -> the lightPos uniform; kept: lightPower 15 / distance^2, ambientColor 0.1, specColor 0.1, shininess 4, the second multiplication by the texture inside pow(.., 1/screenGamma)

@@ -252,6 +252,20 @@ def check(
     is_flag=True,
     help="Replace grades and comments already entered in the worksheet (default: keep them).",
 )
+@click.option(
+    "--max-grade",
+    type=click.FloatRange(min=0, min_open=True, max=10000),
+    help="The Moodle assignment's maximum grade: grades.csv is out of it (default: 100, "
+    "the rubric's total; Moodle skips grades above the maximum).",
+)
+@click.option(
+    "--column",
+    "columns",
+    multiple=True,
+    metavar="ROLE=NAME",
+    help="A worksheet column by its header, where Moodle's order does not find it "
+    "(roles: identifier, grade, maxgrade, lastmodified, feedback); repeatable.",
+)
 @_grading_options(timeout=BATCH_TIMEOUT, what="one submission counts as too slow")
 @click.option(
     "--progress/--no-progress",
@@ -265,6 +279,8 @@ def batch(
     jobs: int | None,
     worksheet: Path | None,
     overwrite: bool,
+    max_grade: float | None,
+    columns: tuple[str, ...],
     timeout: float,
     size: int,
     rubric: Path | None,
@@ -280,6 +296,8 @@ def batch(
         jobs=jobs,
         worksheet=worksheet,
         overwrite=overwrite,
+        max_grade=max_grade,
+        columns=_columns(columns),
         progress=progress,
     )
     if result.regrade_reason:
@@ -291,8 +309,30 @@ def batch(
     )
     for w in (*result.warnings, *result.worksheet_warnings):
         click.echo(f"warning: {w}", err=True)
+    if result.needs_person:
+        click.echo(
+            f"needs a person ({len(result.needs_person)}: no shader to grade, grade left empty):",
+            err=True,
+        )
+        for who in result.needs_person:
+            click.echo(f"  {who}", err=True)
     for _, p in sorted(result.paths.items()):
         click.echo(f"wrote {p}")
+
+
+def _columns(given: tuple[str, ...]) -> dict[str, str]:
+    from grader.report.moodle.worksheet import ROLES
+
+    out: dict[str, str] = {}
+    for item in given:
+        role, sep, name = item.partition("=")
+        if not sep or not name.strip() or role.strip() not in ROLES:
+            raise click.BadParameter(
+                f"{item!r} is not ROLE=NAME with ROLE one of {', '.join(ROLES)}",
+                param_hint="--column",
+            )
+        out[role.strip()] = name.strip()
+    return out
 
 
 _CAL = api.defaults(api.calibrate)

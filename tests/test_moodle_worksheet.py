@@ -287,7 +287,6 @@ def test_localized_german_worksheet() -> None:
     assert res.data == want, res.data.decode()[:500]
     assert res.columns == {
         "identifier": "ID",
-        "fullname": "Vollständiger Name",
         "grade": "Bewertung",
         "maxgrade": "Bestwertung",
         "lastmodified": "Zuletzt geändert (Bewertung)",
@@ -296,6 +295,8 @@ def test_localized_german_worksheet() -> None:
 
 
 def test_unknown_language_is_recognised_by_structure() -> None:
+    """A header in a language we have no table for: Moodle's fixed column order and the cells
+    (``<word> <number>`` identifiers, the maximum in every row, dates) find every column."""
     rows = [
         [
             r[0].replace("Participant ", "Sudionik "),
@@ -314,7 +315,7 @@ def test_unknown_language_is_recognised_by_structure() -> None:
     res = fill_worksheet(original, REPORTS, overwrite=True)
     grades = {k: v.replace(".", ",") for k, v in GRADES_10.items()}
     want = _write(
-        XX, _expected(rows, 3, None, grades), quoting=csv.QUOTE_MINIMAL, newline="\n", delimiter=";"
+        XX, _expected(rows, 3, 8, grades), quoting=csv.QUOTE_MINIMAL, newline="\n", delimiter=";"
     )
     assert res.data == want, res.data.decode()[:500]
     assert (res.columns["identifier"], res.columns["grade"], res.columns["maxgrade"]) == (
@@ -322,13 +323,11 @@ def test_unknown_language_is_recognised_by_structure() -> None:
         "Bodovi",
         "Najviše bodova",
     ), res.columns
-    assert any("no Feedback comments column" in w for w in res.warnings), res.warnings
-    # Naming the feedback column fills it too.
-    res = fill_worksheet(original, REPORTS, columns={"feedback": "Komentari"}, overwrite=True)
-    want = _write(
-        XX, _expected(rows, 3, 8, grades), quoting=csv.QUOTE_MINIMAL, newline="\n", delimiter=";"
-    )
-    assert res.data == want
+    assert res.columns["feedback"] == "Komentari", res.columns  # after Last modified (grade)
+    assert any("found by Moodle's order" in w for w in res.warnings), res.warnings
+    # Naming a column overrides the order: here the grades go into the comments' column.
+    res = fill_worksheet(original, REPORTS, columns={"feedback": "Stanje"}, overwrite=True)
+    assert res.columns["feedback"] == "Stanje", res.columns
 
 
 def test_cp1250_worksheet_keeps_its_encoding() -> None:
@@ -342,7 +341,7 @@ def test_cp1250_worksheet_keeps_its_encoding() -> None:
 
 
 def test_not_a_worksheet() -> None:
-    with pytest.raises(WorksheetError, match="no identifier"):
+    with pytest.raises(WorksheetError, match="no Identifier"):
         fill_worksheet(b"a,b,c\n1,2,3\n", REPORTS)
     with pytest.raises(WorksheetError, match="empty"):
         fill_worksheet(b"", REPORTS)

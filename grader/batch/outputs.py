@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import json
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -38,9 +38,12 @@ def write_outputs(
     layout: str,
     warnings: Sequence[str],
     overwrite: bool = False,
+    max_grade: float | None = None,
+    columns: Mapping[str, str] | None = None,
 ) -> tuple[dict[str, Path], list[str]]:
     """Write every cohort file; returns their paths and the worksheet's warnings.
-    ``overwrite``: replace grades and comments already entered in the worksheet."""
+    ``overwrite``: replace grades and comments already entered in the worksheet; ``max_grade``:
+    the assignment's maximum for grades.csv; ``columns``: worksheet columns by header."""
     from grader.report import gradescope, junit, moodle, summary
 
     paths: dict[str, Path] = {"reports": out / "reports", "html": out / "html"}
@@ -59,7 +62,13 @@ def write_outputs(
     kept: list[str] = []
     if worksheet is not None:
         try:
-            filled = moodle.fill_worksheet(Path(worksheet).read_bytes(), rs, overwrite=overwrite)
+            filled = moodle.fill_worksheet(
+                Path(worksheet).read_bytes(),
+                rs,
+                overwrite=overwrite,
+                columns=columns,
+                max_grade=max_grade,
+            )
         except moodle.WorksheetError as exc:
             raise GraderError(f"{worksheet}: {exc}") from exc
         atomic_write(paths["grades"], filled.data)
@@ -74,7 +83,7 @@ def write_outputs(
             ),
         ]
     else:
-        atomic_write(paths["grades"], moodle.grades_csv(rs))
+        atomic_write(paths["grades"], moodle.grades_csv(rs, max_grade=max_grade))
 
     html_of: dict[str, bytes] = {}
     for s in reports:

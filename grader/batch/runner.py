@@ -19,7 +19,7 @@ import os
 import shutil
 import time
 from collections import Counter
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -36,6 +36,7 @@ from grader.batch.similarity import Cluster, Fingerprint, find_clusters, fingerp
 from grader.errors import GraderError
 from grader.fsutil import atomic_write
 from grader.paths import TEMPLATES
+from grader.report import summary
 from grader.report.model import STATUSES, Report, Student, as_report
 from grader.settings import Settings
 from grader.worker import DEFAULT_FACTORY, load_object
@@ -65,6 +66,8 @@ class BatchResult:
     ambiguous: tuple[str, ...] = ()
     clusters: tuple[Cluster, ...] = ()
     worksheet_warnings: tuple[str, ...] = ()
+    #: "student: why" for each upload with no shader in it: its grade is left for a person
+    needs_person: tuple[str, ...] = ()
 
 
 @dataclass
@@ -126,13 +129,17 @@ def _cpu_count() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def _check_call(path: Path, out: Path, jobs: int | None, worksheet: Path | None) -> None:
+def _check_call(
+    path: Path, out: Path, jobs: int | None, worksheet: Path | None, max_grade: float | None
+) -> None:
     if not path.exists():
         raise GraderError(f"{path}: no such file or folder")
     if jobs is not None and jobs < 1:
         raise GraderError(f"--jobs must be at least 1, not {jobs}")
     if worksheet is not None and not Path(worksheet).is_file():
         raise GraderError(f"{worksheet}: no such worksheet file")
+    if max_grade is not None and not 0 < max_grade <= 10000:
+        raise GraderError(f"--max-grade must be above 0 and at most 10000, got {max_grade:g}")
     if out.exists() and not out.is_dir():
         raise GraderError(f"{out}: exists and is not a folder")
 
@@ -156,6 +163,8 @@ def run_batch(
     jobs: int | None = None,
     worksheet: Path | None = None,
     overwrite: bool = False,
+    max_grade: float | None = None,
+    columns: Mapping[str, str] | None = None,
     progress: bool | None = None,
     factory: str = DEFAULT_FACTORY,
 ) -> BatchResult:
@@ -164,14 +173,17 @@ def run_batch(
     ``settings.timeout``: seconds one submission may take before its worker is killed (the
     CLI's default for a batch is ``grader.settings.BATCH_TIMEOUT``). ``jobs``: worker processes
     (default: the usable cores). ``overwrite``: replace the grades and comments a person already
-    entered in ``worksheet`` (by default those rows are kept and listed). ``progress``: True a
+    entered in ``worksheet`` (by default those rows are kept and listed). ``max_grade``: the
+    Moodle assignment's maximum grade (grades.csv is out of it; default the rubric's 100).
+    ``columns``: worksheet columns by header, role -> name, where the order and contents do not
+    find them (see docs/moodle.md). ``progress``: True a
     bar, False plain lines, None a bar on a
     terminal. ``factory``: ``"module:Name"`` or ``"/file.py:Name"``, called as
     ``factory(settings)`` in each worker. Raises GraderError when called wrongly.
     """
     t0 = time.monotonic()
     path, out = Path(path), Path(out)
-    _check_call(path, out, jobs, worksheet)
+    _check_call(path, out, jobs, worksheet, max_grade)
     out.mkdir(parents=True, exist_ok=True)
     with OutputLock(out):
         tmp_html = _clear_leftovers(out)
@@ -191,6 +203,8 @@ def run_batch(
                 layout=found.layout,
                 warnings=found.warnings,
                 overwrite=overwrite,
+                max_grade=max_grade,
+                columns=columns,
             )
         finally:
             shutil.rmtree(out / ".work", ignore_errors=True)
@@ -209,6 +223,9 @@ def run_batch(
         ambiguous=tuple(it.upload.key for it in items if it.pick.ambiguous),
         clusters=tuple(clusters),
         worksheet_warnings=tuple(ws_warnings),
+        needs_person=tuple(
+            f"{who}: {why}" for who, why in summary.needs_person(s.report for s in reports)
+        ),
     )
 
 

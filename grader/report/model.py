@@ -300,8 +300,24 @@ class Report:
 
     @property
     def gradable(self) -> bool:
-        """An internal error is our fault, not the student's: no grade is written for it."""
-        return self.status != "internal_error"
+        """An internal error is our fault, not the student's: no grade is written for it; nor
+        for an upload with no shader in it (a PDF, a .docx), which a person grades."""
+        return self.status != "internal_error" and not self.needs_person
+
+    @property
+    def needs_person(self) -> str:
+        """Why a person must look at this batch upload ('' when the grader's verdict stands):
+        the student uploaded files, and none is a shader the grader could read (a report as
+        a PDF, a .docx). Its grade cell stays empty, which Moodle's import skips."""
+        b = self.batch or {}
+        if self.status != "invalid_input" or b.get("file"):
+            return ""
+        skipped = [s for s in b.get("skipped") or () if isinstance(s, Mapping)]
+        if not skipped:
+            return ""
+        shown = "; ".join(f"{s.get('file')} {s.get('why')}" for s in skipped[:3])
+        more = f"; and {len(skipped) - 3} more" if len(skipped) > 3 else ""
+        return f"no shader among the files uploaded: {shown}{more}"
 
     @property
     def status_word(self) -> str:

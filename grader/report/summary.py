@@ -112,6 +112,11 @@ def summary_markdown(
     if amb:
         lines += ["", "## Ambiguous picks (check which file was graded)", ""]
         lines += [f"- {who}: {pick}" for who, pick in amb]
+    people = needs_person(rs)
+    if people:
+        lines += ["", "## Needs a person (no shader to grade; the grade is left empty)", ""]
+        lines += ["| student | why |", "|---|---|"]
+        lines += [f"| {_md_cell(who)} | {_md_cell(why)} |" for who, why in people]
     if kept:
         lines += ["", "## Worksheet rows kept (a grade or comment was already entered)", ""]
         lines += [f"- {_md_cell(row)}" for row in kept]
@@ -141,4 +146,14 @@ def summary_html(
         ambiguous=_ambiguous(rs),
         clusters=list(zip(clusters, _members(clusters, _key_names(rs)), strict=True)),
         kept=list(kept),
+        needs_person=needs_person(rs),
     )
+
+
+def needs_person(reports: Iterable[Report | Mapping[str, Any]]) -> list[tuple[str, str]]:
+    """``(student, why)`` for each upload a person must grade (no shader in it), by name."""
+    out = []
+    for r in _reports(reports):
+        if r.needs_person:
+            out.append((r.student.name if r.student else r.submission, r.needs_person))
+    return sorted(out)

@@ -21,7 +21,6 @@ from grader.report.moodle.grades import (
     scaled_grade,
 )
 from grader.report.moodle.worksheet import (
-    KNOWN_HEADERS,
     FillResult,
     WorksheetError,
     fill_worksheet,
@@ -30,7 +29,6 @@ from grader.report.moodle.worksheet import (
 __all__ = [
     "ENGLISH_HEADERS",
     "FEEDBACK_FILE",
-    "KNOWN_HEADERS",
     "FillResult",
     "WorksheetError",
     "feedback_comment",

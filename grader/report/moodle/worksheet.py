@@ -25,83 +25,22 @@ from grader.report.model import Report, as_report
 from grader.report.moodle.feedback import feedback_comment
 from grader.report.moodle.grades import format_grade
 
-#: Moodle's column headers in the languages seen (recordid, fullname, grade, maxgrade,
-#: lastmodifiedgrade, the comments plugin's name). Others are recognised by structure.
-KNOWN_HEADERS: dict[str, frozenset[str]] = {
-    "identifier": frozenset(
-        {
-            "Identifier",
-            "Identificador",
-            "Identificativo",
-            "ID",
-            "Número de identificação",
-            "Identifikator",
-        }
-    ),
-    "fullname": frozenset(
-        {
-            "Full name",
-            "Vollständiger Name",
-            "Nom complet",
-            "Nombre completo",
-            "Nome completo",
-            "Ime i prezime",
-            "Volledige naam",
-        }
-    ),
-    "grade": frozenset(
-        {
-            "Grade",
-            "Bewertung",
-            "Note",
-            "Calificación",
-            "Valutazione",
-            "Nota",
-            "Ocjena",
-            "Cijfer",
-            "Betyg",
-            "Оценка",
-            "評点",
-        }
-    ),
-    "maxgrade": frozenset(
-        {
-            "Maximum Grade",
-            "Maximum grade",
-            "Note maximale",
-            "Calificación máxima",
-            "Maximalt betyg",
-            "最高成绩",
-            "Nota máxima",
-            "Maksimalna ocjena",
-            "Höchstbewertung",
-            "Bestwertung",
-        }
-    ),
-    "lastmodified": frozenset(
-        {
-            "Last modified (grade)",
-            "Zuletzt geändert (Bewertung)",
-            "Laatst gewijzigd (beoordeling)",
-            "Última modificación (calificación)",
-            "Dernière modification (note)",
-            "Последнее изменение (оценка)",
-            "最終更新日時 (評定)",
-        }
-    ),
-    "feedback": frozenset(
-        {
-            "Feedback comments",
-            "Feedback als Kommentar",
-            "Commentaires de feedback",
-            "Comentarios de retroalimentación",
-            "Komentari povratne informacije",
-        }
-    ),
+#: The English headers, for messages and for a worksheet without rows; columns are found by
+#: Moodle's fixed order and their contents, whatever the language (see docs/moodle.md).
+ENGLISH = {
+    "identifier": "Identifier",
+    "grade": "Grade",
+    "maxgrade": "Maximum Grade",
+    "lastmodified": "Last modified (grade)",
+    "feedback": "Feedback comments",
 }
+ROLES = tuple(ENGLISH)
 
 _ID_VALUE = re.compile(r"^\s*(\D*?)\s*(\d+)\s*$")
 _NUMBER = re.compile(r"^\s*(\d+)(?:([.,])(\d*))?\s*$")
+#: userdate() in any language: a four-digit year and an hour:minute ("-" when there is none).
+_YEAR = re.compile(r"\d{4}")
+_TIME = re.compile(r"\d{1,2}[:.]\d{2}")
 
 
 @dataclass
@@ -193,6 +132,8 @@ class FillResult:
     skipped: list[str] = field(default_factory=list)
     #: Rows whose grade or comment a person had entered: kept unless ``overwrite``.
     kept: list[str] = field(default_factory=list)
+    #: Rows left empty for a person to grade (no shader in the upload), with why.
+    needs_person: list[str] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
 
 
@@ -200,75 +141,95 @@ class WorksheetError(ValueError):
     """The file is not a grading worksheet we can fill (the message says what is missing)."""
 
 
+def _is_date(value: str) -> bool:
+    v = value.strip()
+    return v == "-" or bool(_YEAR.search(v) and _TIME.search(v))
+
+
 def _find_columns(
     header: Sequence[str], rows: Sequence[Sequence[str]], override: Mapping[str, str] | None
 ) -> tuple[dict[str, int], list[str]]:
+    """Columns by Moodle's fixed order and their contents, not by header names (which are in
+    the exporting user's language). mod/assign/gradingtable.php writes, in download mode:
+    Identifier first, ..., Grade, Maximum Grade (a scale instead, for scale grading), ...,
+    Last modified (grade), then the feedback text fields. ``override`` names columns by
+    header for a sheet that is unusual."""
     cols: dict[str, int] = {}
     warnings: list[str] = []
     clean = [unicodedata.normalize("NFC", h.lstrip("\ufeff").strip()) for h in header]
     for role, name in (override or {}).items():
+        if role not in ROLES:
+            raise WorksheetError(f"unknown column role {role!r}; choose one of: {', '.join(ROLES)}")
         if name not in clean:
-            raise WorksheetError(f"the worksheet has no column {name!r} (given for {role})")
+            raise WorksheetError(
+                f"the worksheet has no column {name!r} (given for {role}); its columns: {clean!r}"
+            )
         cols[role] = clean.index(name)
-    for role, names in KNOWN_HEADERS.items():
-        if role not in cols:
-            for i, h in enumerate(clean):
-                if h in names and i not in cols.values():
-                    cols[role] = i
-                    break
 
     def values(i: int) -> list[str]:
-        return [r[i] for r in rows if i < len(r) and r[i].strip()]
+        return [r[i].strip() for r in rows if i < len(r) and r[i].strip()]
 
+    if not rows:  # nothing to read the columns from: only the English headers can tell
+        for role, name in ENGLISH.items():
+            if role not in cols and name in clean:
+                cols[role] = clean.index(name)
     if "identifier" not in cols:
         for i in range(len(clean)):
-            vals = values(i)
-            ms = [_ID_VALUE.match(v) for v in vals]
-            if (
-                vals
-                and all(ms)
-                and len({m.group(1) for m in ms if m}) == 1
-                and ms[0]
-                and ms[0].group(1)
-            ):
+            ms = [_ID_VALUE.match(v) for v in values(i)]
+            prefixes = {m.group(1) for m in ms if m}
+            if ms and all(ms) and len(prefixes) == 1 and next(iter(prefixes)):
                 cols["identifier"] = i
-                warnings.append(f"Identifier column recognised by its values: {clean[i]!r}")
                 break
+    start = cols.get("identifier", -1) + 1
     if "maxgrade" not in cols:
-        constant = []  # columns holding one number in every row
-        for i in range(1, len(clean)):
-            nums = {v.strip() for v in values(i)}
-            if i != cols.get("identifier") and len(nums) == 1 and _NUMBER.match(next(iter(nums))):
-                constant.append(i)
+        # the assignment's maximum (col_grademax): a number in every row, the same in most
+        # (an identity field such as the ID number differs from row to row)
+        def is_maximum(i: int) -> bool:
+            vals = values(i)
+            if len(vals) != len(rows) or not all(_NUMBER.match(v) for v in vals):
+                return False
+            return max(vals.count(v) for v in set(vals)) * 2 >= len(vals)
+
+        constant = [i for i in range(start, len(clean)) if i not in cols.values() and is_maximum(i)]
         if constant:
             i = constant[0]
             if i + 1 in constant and cols.get("grade") != i + 1:
                 i += 1  # every grade equal to the maximum: Grade, then Maximum Grade
             cols["maxgrade"] = i
-            warnings.append(f"Maximum Grade column recognised by its values: {clean[i]!r}")
-    if "grade" not in cols and "maxgrade" in cols and cols["maxgrade"] > 0:
+    if "grade" not in cols and cols.get("maxgrade", 0) > 0:
         cols["grade"] = cols["maxgrade"] - 1  # Moodle writes Grade right before Maximum Grade
-        warnings.append(
-            f"Grade column taken as the one before Maximum Grade: {clean[cols['grade']]!r}"
-        )
+    if "grade" in cols:
+        bad = [v for v in values(cols["grade"]) if v not in EMPTY_CELLS and not _NUMBER.match(v)]
+        if bad:
+            raise WorksheetError(
+                f"column {clean[cols['grade']]!r} holds {bad[0]!r}, not a grade: the assignment "
+                "grades with a scale, or the sheet is not Moodle's (name the columns with "
+                "--column grade=NAME)"
+            )
+    if "lastmodified" not in cols:
+        after = cols.get("maxgrade", cols.get("grade", start - 1)) + 1
+        dates = [i for i in range(after, len(clean)) if values(i) and all(map(_is_date, values(i)))]
+        if dates:
+            cols["lastmodified"] = dates[-1]  # Last modified (grade): the last date column
     if "feedback" not in cols and "lastmodified" in cols and cols["lastmodified"] + 1 < len(clean):
-        cols["feedback"] = cols["lastmodified"] + 1  # feedback fields follow it
-        warnings.append(
-            f"Feedback column taken as the one after Last modified (grade): "
-            f"{clean[cols['feedback']]!r}"
-        )
+        cols["feedback"] = cols["lastmodified"] + 1  # the feedback text fields follow it
     missing = [r for r in ("identifier", "grade") if r not in cols]
     if missing:
         raise WorksheetError(
             "not a Moodle grading worksheet: no "
-            + " and no ".join(missing)
-            + f" column found among {clean!r}"
+            + " and no ".join(ENGLISH[r] for r in missing)
+            + f" column found among {clean!r} (name them with --column grade=NAME)"
         )
     if "feedback" not in cols:
         warnings.append(
             "the worksheet has no Feedback comments column (comments feedback "
             "disabled in the assignment?): only grades are filled"
         )
+    found = ", ".join(
+        f"{ENGLISH[r]} = {clean[i]!r}" for r, i in sorted(cols.items(), key=lambda x: x[1])
+    )
+    if any(clean[i] != ENGLISH[r] for r, i in cols.items()):
+        warnings.append(f"worksheet columns found by Moodle's order and their contents: {found}")
     return cols, warnings
 
 
@@ -282,11 +243,13 @@ def fill_worksheet(
     *,
     columns: Mapping[str, str] | None = None,
     overwrite: bool = False,
+    max_grade: float | None = None,
 ) -> FillResult:
     """Fill Grade and Feedback comments of an exported worksheet; keep everything else.
 
     ``reports`` are matched to rows by participant id (the number in ``Identifier``).
-    ``columns`` may name columns explicitly (roles: identifier, grade, maxgrade, feedback).
+    ``columns`` may name columns explicitly (roles: identifier, grade, maxgrade, lastmodified,
+    feedback). ``max_grade`` is the maximum for a sheet without a Maximum Grade column.
     A row whose grade or comment is already filled in (a TA's hand-entered 9.00) is kept as
     it is, and listed in ``kept``, unless ``overwrite``: importing the sheet would replace it.
     """
@@ -321,6 +284,9 @@ def fill_worksheet(
             result.no_report.append(rec[idx].value)
             continue
         seen.add(pid)
+        if report.needs_person:
+            result.needs_person.append(f"{rec[idx].value}: {report.needs_person}")
+            continue
         if not report.gradable:
             result.skipped.append(f"{rec[idx].value}: grader error, row left unchanged")
             continue
@@ -352,7 +318,7 @@ def fill_worksheet(
                 decimals = len(gm.group(3))
             grade_text = format_grade(report.grade(grade_max, decimals), decimals, decsep)
         elif mi is None:
-            mscore = report.max_score or 100.0
+            mscore = max_grade or report.max_score or 100.0
             grade_text = format_grade(report.grade(mscore, 2), 2)
             result.warnings.append(f"{rec[idx].value}: no Maximum Grade; grade out of {mscore:g}")
         else:

@@ -30,11 +30,15 @@ ROUNDS = 4
 #: (measured: gamma 2.2, Reinhard and exposure curves on either reference 0.01-0.25; every known
 #: mistake and corpus shader without a curve 0.91 or more)
 EXPLAINS = 0.5
+#: A start whose first curve leaves this share of the linear residual is not refined further
+#: (measured: the curves' first rounds 0.01-0.4, shaders without a curve 0.9 and more).
+HOPELESS = 0.8
 #: ... and bends by at least this share of the output's range away from the straight line
 #: through its ends (a gamma of 2.2 bends by about 0.25 over the lab's range).
 BENT = 0.05
-#: Pixels used per render (a deterministic subsample keeps the fit cheap).
-SAMPLE = 4000
+#: Pixels used per render (a deterministic subsample keeps the fit cheap: about 0.1 s per
+#: submission without a curve, 0.02 s for one whose output is linear).
+SAMPLE = 1000
 
 
 @dataclass(frozen=True)
@@ -86,12 +90,16 @@ def _pava(y: np.ndarray, w: np.ndarray) -> np.ndarray:
 def _curve(f: np.ndarray, obs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Knots of the increasing curve from modelled light ``f`` to output ``obs`` (flat arrays):
     binned means at quantiles of f, made monotone, then strictly increasing."""
-    order = np.argsort(f, kind="stable")
-    bins = np.array_split(order, KNOTS)
-    bins = [b for b in bins if len(b)]
-    x = np.array([f[b].mean() for b in bins])
-    y = np.array([obs[b].mean() for b in bins])
-    w = np.array([len(b) for b in bins], np.float64)
+    # bins at quantiles of f: edges by partial sorts, members by searchsorted (no full sort)
+    n = len(f)
+    ranks = np.linspace(0, n - 1, KNOTS + 1).astype(np.int64)
+    edges = np.partition(f, ranks[1:-1])[ranks[1:-1]]
+    which = np.searchsorted(edges, f, side="right")
+    w = np.bincount(which, minlength=KNOTS).astype(np.float64)
+    keep = w > 0
+    x = (np.bincount(which, weights=f, minlength=KNOTS) / np.maximum(w, 1))[keep]
+    y = (np.bincount(which, weights=obs, minlength=KNOTS) / np.maximum(w, 1))[keep]
+    w = w[keep]
     y = _pava(y, w)
     # ties (a flat run) would make the inverse undefined: a tiny rise keeps it a function
     span = max(float(y[-1] - y[0]), 1e-6)
@@ -153,6 +161,8 @@ def estimate(
     fit, and the units the undone render is brought to). Every render shapes the curve; only
     those ``decides`` marks (default: all) say whether there is one: in a render of one term
     alone some other mistakes are a curve too (another shininess is a power of the highlight)."""
+    if not all(np.isfinite(o).all() for o in observed):
+        return None  # finite_output's business; a curve through NaN means nothing
     obs, xs = [], []
     for o, x in zip(observed, designs, strict=True):
         step = max(1, len(o) // SAMPLE)
@@ -172,8 +182,6 @@ def estimate(
         return fitted
 
     y_all = np.concatenate([o.ravel() for o in obs])
-    if not np.isfinite(y_all).all():
-        return None  # finite_output's business; a curve through NaN means nothing
     decide = np.concatenate(
         [np.full(o.size, d, bool) for o, d in zip(obs, decides or [True] * len(obs), strict=True)]
     )
@@ -192,14 +200,23 @@ def estimate(
     best: tuple[float, np.ndarray, np.ndarray, list[np.ndarray]] | None = None
     # starts: each reference's own weights (a curve on the lab's lighting is found at once)
     # and the student's linear weights (constants of their own)
+    sizes = np.cumsum([o.size for o in obs])[:-1]
+    shapes = [o.shape for o in obs]
+
+    def split(flat: np.ndarray) -> list[np.ndarray]:
+        return [p.reshape(sh) for p, sh in zip(np.split(flat, sizes), shapes, strict=True)]
+
     for start, units in [*((m, m) for m in models), (linear, models[0])]:
-        fitted = start
-        for _ in range(ROUNDS):
-            kx, ky = _curve(np.concatenate([f.ravel() for f in fitted]), y_all)
-            error = rms(_interp_extrapolated(np.concatenate([f.ravel() for f in fitted]), kx, ky))
+        flat = np.concatenate([f.ravel() for f in start])
+        for round_ in range(ROUNDS):
+            kx, ky = _curve(flat, y_all)
+            error = rms(_interp_extrapolated(flat, kx, ky))
             if best is None or error < best[0]:
                 best = (error, kx, ky, units)
-            fitted = solve([_interp_extrapolated(o, ky, kx) for o in obs])
+            if round_ == 0 and error > HOPELESS * rms_linear:
+                break  # the rounds refine a curve; they do not find one the first missed
+            fitted = solve(split(_interp_extrapolated(y_all, ky, kx)))
+            flat = np.concatenate([f.ravel() for f in fitted])
     assert best is not None
     rms_curve, kx, ky, units = best
     explained = rms_curve / rms_linear

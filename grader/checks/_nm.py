@@ -215,18 +215,30 @@ def tone_curve(ev: Evidence) -> tone.ToneCurve | None:
     against the reference's terms (both references' highlights: either model may be the
     student's)."""
     names = list(ev.refs)
-    observed: list[np.ndarray] = []
-    designs: list[np.ndarray] = []
-    references: list[list[np.ndarray]] = [[] for _ in names]
-    decides: list[bool] = []
-    for variant, (use, decide) in TONE_TERMS.items():
-        for pose in ev.canonical:
-            decides.append(decide)
-            cov = ev.covered(pose)
-            terms = [bases(ev, n, variant, pose) for n in names]
-            cols = [t[k] for k in use for t in (terms if k == "S" else terms[:1])]
-            designs.append(np.stack([c.T for c in cols], axis=-1))
-            observed.append(metrics.finite(ev.student.at(variant, pose))[..., :3][cov])
-            for renders, name in zip(references, names, strict=True):
-                renders.append(metrics.finite(ev.refs[name].at(variant, pose))[..., :3][cov])
+
+    def make() -> tuple[
+        list[tuple[str, Pose, np.ndarray]], list[np.ndarray], list[list[np.ndarray]], list[bool]
+    ]:
+        where, designs, decides = [], [], []
+        references: list[list[np.ndarray]] = [[] for _ in names]
+        for variant, (use, decide) in TONE_TERMS.items():
+            for pose in ev.canonical:
+                cov = np.flatnonzero(ev.covered(pose).ravel())
+                pick = cov[:: max(1, len(cov) // tone.SAMPLE)]  # the pixels the fit uses
+                sub = np.isin(cov, pick)
+                terms = [bases(ev, n, variant, pose) for n in names]
+                cols = [t[k][sub] for k in use for t in (terms if k == "S" else terms[:1])]
+                designs.append(np.stack([c.T for c in cols], axis=-1).astype(np.float64))
+                for renders, name in zip(references, names, strict=True):
+                    img = metrics.finite(ev.refs[name].at(variant, pose))[..., :3]
+                    renders.append(img.reshape(-1, 3)[pick].astype(np.float64))
+                where.append((variant, pose, pick))
+                decides.append(decide)
+        return where, designs, references, decides
+
+    where, designs, references, decides = ev.once(("tone_terms",), make)
+    observed = [
+        metrics.finite(ev.student.at(variant, pose))[..., :3].reshape(-1, 3)[pick]
+        for variant, pose, pick in where
+    ]
     return tone.estimate(observed, designs, references, decides)

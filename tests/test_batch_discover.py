@@ -312,3 +312,93 @@ def test_too_many_entries_are_refused_before_they_are_listed(
     assert all(len(zf.filelist) <= 51 for zf in _TrackedZip.opened), [
         len(zf.filelist) for zf in _TrackedZip.opened
     ]
+
+
+def _zip_bytes(entries: dict[str, bytes]) -> bytes:
+    import io
+
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+        for name, data in entries.items():
+            zf.writestr(name, data)
+    return buf.getvalue()
+
+
+def test_a_project_zip_in_an_upload_is_opened_and_its_shader_graded(tmp_path: Path) -> None:
+    """Issue 11 item 3: a zipped project holding the shader in src/shaders/ was invalid_input."""
+    from fake_grader import FAKE
+
+    from grader.batch import run_batch
+    from grader.settings import BATCH_TIMEOUT, Settings
+
+    project = _zip_bytes(
+        {
+            "lab1/src/shaders/normal_mapping.frag": shader("ana", score=88),
+            "lab1/src/main.cpp": b"int main() {}",
+            "../../escape/evil.frag": shader("evil"),
+        }
+    )
+    z = make_zip(
+        tmp_path / "d.zip", {"Ana Kovačević_123456_assignsubmission_file/lab1.zip": project}
+    )
+    with discover(z) as found:
+        (up,) = found.uploads
+        paths = [f.path for f in up.files]
+        assert "lab1.zip/lab1/src/shaders/normal_mapping.frag" in paths, paths
+        assert "lab1.zip/escape/evil.frag" in paths, "an unsafe inner path is contained"
+        assert any("unsafe path" in n for n in up.notes), up.notes
+    res = run_batch(
+        path=z,
+        out=tmp_path / "out",
+        settings=Settings(exercise="normal-mapping", timeout=BATCH_TIMEOUT),
+        jobs=1,
+        progress=False,
+        factory=FAKE,
+    )
+    import json
+
+    (report,) = json.loads((res.out / "results.json").read_text(encoding="utf-8"))["submissions"]
+    assert report["status"] == "graded", report["status"]
+    assert report["batch"]["file"] == "lab1.zip/lab1/src/shaders/normal_mapping.frag", report[
+        "batch"
+    ]
+    assert not res.needs_person, res.needs_person
+
+
+def test_nested_zips_are_bounded(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(disc, "NESTED_MAX_ENTRIES", 5)
+    deep = _zip_bytes({"c.zip": _zip_bytes({"d.zip": _zip_bytes({"x.frag": shader("deep")})})})
+    many = _zip_bytes({f"f{i}.frag": shader(str(i)) for i in range(6)})
+    z = make_zip(
+        tmp_path / "d.zip",
+        {
+            "Ana_1_assignsubmission_file/b.zip": deep,
+            "Ana_1_assignsubmission_file/many.zip": many,
+            "Ana_1_assignsubmission_file/broken.zip": b"PK\x03\x04 not really",
+        },
+    )
+    with discover(z) as found:
+        (up,) = found.uploads
+        paths = [f.path for f in up.files]
+    assert "b.zip/c.zip" in paths and "b.zip/c.zip/d.zip" in paths, paths  # two levels opened
+    assert not any(p.endswith("x.frag") for p in paths), f"a third level was opened: {paths}"
+    assert not any(p.startswith("many.zip/") for p in paths), paths
+    notes = " ".join(up.notes)
+    assert "more than 5 entries" in notes and "broken.zip is not a readable zip" in notes, notes
+
+
+def test_online_text_with_prose_around_the_shader(tmp_path: Path) -> None:
+    """Issue 11 item 5: "Evo mog shadera za 4.2:" before #version failed to compile."""
+    from grader.batch.pick import pick_shader
+
+    body = shader("ana").decode().replace("\n", "</p><p>")
+    page = ("<p>Evo mog shadera za 4.2:</p><p>" + body + "</p><p>Pozdrav, Ana</p>").encode()
+    z = make_zip(tmp_path / "d.zip", {"Ana_1_assignsubmission_onlinetext/onlinetext.html": page})
+    with discover(z) as found:
+        (up,) = found.uploads
+        pick = pick_shader(up, "normal-mapping")
+    assert pick.source is not None
+    text = pick.source.decode()
+    assert text.startswith("#version") and "Evo" not in text and "Pozdrav" not in text, text[:80]
+    assert "taken out of the text around it" in pick.reason, pick.reason
+    assert "1 line before #version and 1 line after the last closing brace" in pick.reason

@@ -21,6 +21,7 @@ folders (one student per folder).
 from __future__ import annotations
 
 import contextlib
+import io
 import os
 import re
 import stat
@@ -416,10 +417,63 @@ def discover(path: Path, *, exclude: Path | None = None) -> Iterator[Discovery]:
         entries = [e for e in entries if not _is_junk(e.parts)]
         entries = _strip_wrappers(entries, is_zip=not path.is_dir())
         uploads, layout = _group(entries, warnings)
+        _open_nested(uploads, budget, warnings)
         if layout == "plain" and path.is_dir():
             uploads += _empty_folders(path, uploads, exclude)
             uploads.sort(key=lambda u: name_sort_key(u.name))
         yield Discovery(uploads, layout, warnings)
+
+
+#: A zip inside a student's upload (a project folder zipped) is opened, within bounds of its
+#: own: this deep, this big (compressed), this many entries; its entries are contained like
+#: the outer zip's (normalize_entry_name) and read through the same whole-input budget.
+NESTED_DEPTH = 2
+NESTED_MAX_BYTES = 32 * 1024 * 1024
+NESTED_MAX_ENTRIES = 2_000
+
+
+def _open_nested(uploads: list[Upload], budget: _Budget, warnings: list[str]) -> None:
+    """Add the files of the zips inside each upload to it, as ``project.zip/src/a.frag``."""
+    for up in uploads:
+        queue = [(f, 1) for f in up.files if f.path.lower().endswith(".zip") and not f.link]
+        while queue:
+            f, depth = queue.pop(0)
+            inner, note = _nested_files(f, budget)
+            if note:
+                up.notes.append(note)
+            up.files.extend(inner)
+            if depth < NESTED_DEPTH:
+                queue += [(g, depth + 1) for g in inner if g.path.lower().endswith(".zip")]
+
+
+def _nested_files(f: StudentFile, budget: _Budget) -> tuple[list[StudentFile], str]:
+    if f.size > NESTED_MAX_BYTES:
+        return [], f"{f.path} was not opened: larger than {NESTED_MAX_BYTES // 2**20} MiB"
+    try:
+        data = f.read(NESTED_MAX_BYTES + 1)
+    except (OSError, ReadLimitExceeded) as exc:
+        return [], f"{f.path} was not opened: {exc}"
+    if len(data) > NESTED_MAX_BYTES:
+        return [], f"{f.path} was not opened: larger than {NESTED_MAX_BYTES // 2**20} MiB"
+    try:
+        zf = zipfile.ZipFile(io.BytesIO(data))
+        infos = zf.infolist()
+    except (zipfile.BadZipFile, OSError, ValueError) as exc:
+        return [], f"{f.path} is not a readable zip: {exc}"
+    if len(infos) > NESTED_MAX_ENTRIES:
+        return [], f"{f.path} was not opened: more than {NESTED_MAX_ENTRIES} entries"
+    out: list[StudentFile] = []
+    said: list[str] = []
+    for e in _zip_entries(zf, budget, said):
+        if e.kind == "dir" or _is_junk(e.parts):
+            continue
+        path = f"{f.path}/{'/'.join(e.parts)}"
+        out.append(
+            StudentFile(
+                path, e.size, e.read, f.plugin, f"{f.origin}/{'/'.join(e.parts)}", e.kind == "link"
+            )
+        )
+    return out, "; ".join(f"in {f.path}: {w}" for w in said)
 
 
 def _empty_folders(path: Path, found: list[Upload], exclude: Path | None) -> list[Upload]:

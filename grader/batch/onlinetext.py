@@ -114,3 +114,41 @@ def extract_onlinetext(data: bytes) -> str:
         if _looks_like_shader(block):
             return _tidy(block)
     return _tidy("".join(parser.out))
+
+
+_VERSION_LINE = re.compile(r"^\s*#\s*version\b")
+
+
+def _comment(line: str) -> bool:
+    return line.lstrip().startswith(("//", "/*", "*"))
+
+
+def code_of(text: str) -> tuple[str, str]:
+    """The shader in a text with prose around it ("Evo mog shadera za 4.2:" before
+    ``#version``, a greeting after the code): from the ``#version`` line to the last line with
+    a closing brace. Returns the code and a note of what was left out ('' when nothing was, or
+    when there is no ``#version`` line to start from)."""
+    lines = text.split("\n")
+    start = next((i for i, line in enumerate(lines) if _VERSION_LINE.match(line)), None)
+    if start is None:
+        return text, ""
+    end = max((i for i, line in enumerate(lines) if "}" in line), default=len(lines) - 1)
+    end = max(end, start)
+    while end + 1 < len(lines) and (_comment(lines[end + 1]) or not lines[end + 1].strip()):
+        end += 1  # a comment after the code is code
+    before = sum(1 for line in lines[:start] if line.strip() and not _comment(line))
+    after = sum(1 for line in lines[end + 1 :] if line.strip())
+    if not before and not after:
+        return text, ""  # only comments around it: the text is the shader as it is
+    left = [
+        *([f"{before} line{'s' if before != 1 else ''} before #version"] if before else []),
+        *(
+            [f"{after} line{'s' if after != 1 else ''} after the last closing brace"]
+            if after
+            else []
+        ),
+    ]
+    code = "\n".join(lines[start : end + 1]).rstrip() + "\n"
+    return code, "the shader was taken out of the text around it (" + " and ".join(
+        left
+    ) + " left out)"

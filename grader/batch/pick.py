@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import PurePosixPath
 
 from grader.batch.discover import MAX_FILE_BYTES, ReadLimitExceeded, StudentFile, Upload
-from grader.batch.onlinetext import extract_onlinetext
+from grader.batch.onlinetext import code_of, extract_onlinetext
 
 SHADER_EXTENSIONS = (".frag", ".glsl", ".fs", ".fsh", ".frg", ".fx", ".hlsl", ".fxh", ".ps")
 TEXT_EXTENSIONS = (".txt", ".shader", ".c", ".cg", "")
@@ -58,6 +58,7 @@ class _Candidate:
     data: bytes
     score: int
     depth: int
+    note: str = ""  # what was done to the file's text (online text taken out of prose)
 
 
 def _fmt_size(n: int) -> str:
@@ -91,6 +92,9 @@ def pick_shader(sub: Upload, exercise: str) -> Pick:
         if ext in NOT_FRAGMENT:
             skipped.append((f.path, "is a vertex/other-stage shader, not a fragment shader"))
             continue
+        if ext == ".zip":
+            skipped.append((f.path, "is a zip: the files in it were considered"))
+            continue
         if not (is_online or ext in SHADER_EXTENSIONS or ext in TEXT_EXTENSIONS):
             skipped.append((f.path, "is not a shader file type"))
             continue
@@ -113,8 +117,10 @@ def pick_shader(sub: Upload, exercise: str) -> Pick:
         if len(data) > MAX_FILE_BYTES:  # the declared size lied
             skipped.append((f.path, f"is larger than the {_fmt_size(MAX_FILE_BYTES)} limit"))
             continue
+        note = ""
         if is_online:
-            data = extract_onlinetext(data).encode("utf-8")
+            text, note = code_of(extract_onlinetext(data))
+            data = text.encode("utf-8")
             if not data.strip():
                 skipped.append((f.path, "is empty (no text in the online text)"))
                 continue
@@ -144,7 +150,7 @@ def pick_shader(sub: Upload, exercise: str) -> Pick:
             score -= 6
         if _BACKUP_WORDS.search(pure.stem):
             score -= 2
-        cands.append(_Candidate(f.path, data, score, len(pure.parts)))
+        cands.append(_Candidate(f.path, data, score, len(pure.parts), note))
 
     if not cands:
         return Pick(None, None, None, _nothing_usable(sub, skipped), skipped=tuple(skipped))
@@ -162,6 +168,8 @@ def pick_shader(sub: Upload, exercise: str) -> Pick:
     reason = f"graded {best.path}"
     if len(cands) > 1:
         reason += f" (best of {len(cands)} candidates)"
+    if best.note:
+        reason += f"; {best.note}"
     return Pick(best.path, best.data, digest, reason, False, names, tuple(skipped))
 
 

@@ -43,6 +43,9 @@ def feedback_comment(report: Report | Mapping[str, Any]) -> str:
         f"<p><strong>Shader grader: {number(r.score)} / {number(r.max_score)} "
         f"({html.escape(r.status_word)})</strong></p>"
     ]
+    pick = str((r.batch or {}).get("pick") or "")
+    if pick and (r.batch or {}).get("file"):  # which file was graded, and what was done to it
+        parts.append(f"<p>{html.escape(pick[0].upper() + pick[1:])}.</p>")
     if not r.graded and r.reason:
         parts.append(f"<p>{html.escape(r.reason)}</p>")
     if r.graded and r.checks:

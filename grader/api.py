@@ -65,8 +65,6 @@ def render(
     timeout: float = 60.0,
 ) -> RenderResult:
     """Render a shader at every pose of a set: one PNG per pose and a contact sheet."""
-    from grader import worker
-
     if poses not in RENDER_POSES:
         raise UsageError(f"unknown pose set {poses!r}; choose one of: {', '.join(RENDER_POSES)}")
     if not 16 <= size <= 4096:
@@ -76,7 +74,23 @@ def render(
     except SubmissionError as exc:
         raise StudentFileError(str(exc)) from None
     ex = resolve_exercise(exercise, sub)
+    created = not out.exists()
     out.mkdir(parents=True, exist_ok=True)
+    try:
+        answer = _render_in_child(sub, ex, out, size, poses, entry, timeout)
+    except GraderError:
+        if created and out.is_dir() and not any(out.iterdir()):
+            out.rmdir()  # no picture was made: leave no empty folder behind
+        raise
+    files = tuple(Path(f) for f in answer["files"])
+    return RenderResult(ex, files, Path(answer["sheet"]), float(answer["seconds"]))
+
+
+def _render_in_child(
+    sub: Submission, ex: str, out: Path, size: int, poses: str, entry: str | None, timeout: float
+) -> dict[str, Any]:
+    from grader import worker
+
     try:
         answer = worker.run_in_child(
             _render_child,
@@ -103,8 +117,7 @@ def render(
     if "compile_error" in answer:
         lines = [f"{sub.name}:{m['line'] or '?'}: {m['message']}" for m in answer["compile_error"]]
         raise StudentFileError("the shader does not compile:\n" + "\n".join(lines))
-    files = tuple(Path(f) for f in answer["files"])
-    return RenderResult(ex, files, Path(answer["sheet"]), float(answer["seconds"]))
+    return dict(answer)
 
 
 class StudentFileError(GraderError):
@@ -270,7 +283,7 @@ def calibrate(
     sizes: tuple[int, ...] = (64, 96, 128, 192, 256),
     pose_sets: tuple[str, ...] = ("all", "half"),
     corpus: tuple[Path, ...] = (),
-    out: Path = paths.ROOT / "docs",
+    out: Path = Path("calibration"),
     command: str = "shader-grader calibrate",
     progress: Any = None,
 ) -> list[Path]:

@@ -204,16 +204,22 @@ def check(
     Exit status: 0 passed, 1 not passed (including a compile error, a timeout or an unusable
     file), 2 the grader was called wrongly or failed itself, 130 interrupted.
     """
-    report = api.check(
-        path=file,
-        exercise=exercise,
-        size=size,
-        rubric=rubric,
-        timeout=timeout,
-        html=html,
-        language=language,
-        entry=entry,
-    )
+    try:
+        report = api.check(
+            path=file,
+            exercise=exercise,
+            size=size,
+            rubric=rubric,
+            timeout=timeout,
+            html=html,
+            language=language,
+            entry=entry,
+        )
+    except GraderError as exc:
+        if fmt == "json":  # a CI job parsing stdout still gets one JSON object
+            error = {"schema_version": 1, "status": "usage_error", "error": str(exc)}
+            click.echo(json.dumps(error, ensure_ascii=False))
+        raise
     if fmt == "json":
         click.echo(json.dumps(report.to_json(), indent=2, ensure_ascii=False, allow_nan=False))
     elif fmt == "gradescope":

@@ -294,3 +294,22 @@ def test_hlsl_mip_filter_on_the_shadow_map_samples_level_0(tmp_path: Path) -> No
     assert report["passed"] and report["score"] == 100, [
         c["message"] for c in report["checks"] if not c["passed"]
     ]
+
+
+def test_json_usage_error_is_one_json_object(tmp_path: Path) -> None:
+    """A CI job that parses stdout gets an object even when the call is wrong (issue 11)."""
+    res = cli("check", str(tmp_path / "missing.frag"), "--format", "json")
+    assert res.returncode == 2, res
+    obj = json.loads(res.stdout)
+    assert obj["status"] == "usage_error" and "no such file" in obj["error"], obj
+    assert "no such file" in res.stderr, res.stderr
+
+
+def test_render_of_a_shader_that_does_not_compile_leaves_no_folder(tmp_path: Path) -> None:
+    bad = write(
+        tmp_path, "bad.frag", "#version 330 core\nout vec4 c;\nvoid main(){ c = vec4(1.0) }\n"
+    )
+    out = tmp_path / "pictures"
+    res = cli("render", str(bad), "--exercise", "normal-mapping", "--out", str(out))
+    assert res.returncode == 1 and "does not compile" in res.stderr, res
+    assert not out.exists(), f"{out} left behind: {list(out.iterdir())}"

@@ -122,6 +122,9 @@ def test_junit_parses_with_one_testcase_per_check() -> None:
     ), failure.get("message")
     compile_fail = suites[2].find("testcase[@name='compiles']/failure")
     assert compile_fail is not None and "compile_error" in (compile_fail.get("message") or "")
+    for suite in suites:  # JUnit's XSD: <properties> first, then the test cases
+        tags = [child.tag for child in suite]
+        assert tags[0] == "properties" and "properties" not in tags[1:], tags
 
 
 def test_junit_survives_control_characters() -> None:

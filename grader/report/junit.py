@@ -74,7 +74,8 @@ def to_junit(reports: Iterable[Report | Mapping[str, Any]], *, name: str = "shad
         suite.set("tests", str(s_tests))
         suite.set("failures", str(s_fail))
         suite.set("errors", str(s_err))
-        props = ET.SubElement(suite, "properties")
+        props = ET.Element("properties")
+        suite.insert(0, props)  # JUnit's schema: <properties> before the test cases
         for k, v in (
             ("status", status),
             ("score", number(report.score)),

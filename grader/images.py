@@ -22,6 +22,21 @@ def to_png_bytes(img: np.ndarray, *, compress_level: int = 6) -> bytes:
     return buf.getvalue()
 
 
+def to_web_bytes(img: np.ndarray, *, quality: int = 70) -> bytes:
+    """The same picture as to_png_bytes, as lossy WebP (JPEG where Pillow lacks WebP): an HTML
+    report embeds dozens of them, and a feedback zip holds one report per student."""
+    from PIL import Image, features
+
+    png = to_png_bytes(img, compress_level=0)
+    pic = Image.open(io.BytesIO(png))
+    buf = io.BytesIO()
+    if features.check("webp"):
+        pic.save(buf, format="WEBP", quality=quality, method=4)
+    else:
+        pic.save(buf, format="JPEG", quality=quality)
+    return buf.getvalue()
+
+
 def contact_sheet(images: list[np.ndarray], *, columns: int = 4, gap: int = 4) -> np.ndarray:
     """Tile renders of one size into one picture, left to right, top to bottom."""
     h, w = images[0].shape[:2]

@@ -11,7 +11,7 @@ from typing import Any
 
 import pytest
 
-from grader import api
+from grader import api, pictures
 from grader.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -225,7 +225,9 @@ def test_html_report_is_written(tmp_path: Path) -> None:
     report = api.check(path=TEMPLATE / "shadow_mapping.frag", html=out).to_json()
     text = out.read_text()
     assert report["status"] == "graded"
-    assert text.count("data:image/png;base64,") >= 3 * 6, "reference, student, difference per pose"
+    shown = pictures.SHOWN
+    assert text.count("data:image/webp;base64,") == 3 * shown, "reference, student, difference"
+    assert len(text.encode()) <= 150_000, f"the report is {len(text.encode())} bytes"
     for c in report["checks"]:
         assert c["id"] in text
 

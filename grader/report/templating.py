@@ -47,9 +47,18 @@ def anchor(name: Any, prefix: str) -> str:
     return prefix + _NOT_IN_ID.sub("-", str(name))
 
 
-def data_uri(png: bytes) -> str:
-    """An embedded PNG: the page must open without its folder (mail, Moodle's file viewer)."""
-    return "data:image/png;base64," + base64.b64encode(bytes(png)).decode("ascii")
+def data_uri(picture: bytes) -> str:
+    """An embedded picture (PNG, WebP or JPEG, told by its first bytes): the page must open
+    without its folder (mail, Moodle's file viewer)."""
+    raw = bytes(picture)
+    mime = (
+        "image/webp"
+        if raw[:4] == b"RIFF" and raw[8:12] == b"WEBP"
+        else "image/jpeg"
+        if raw[:2] == b"\xff\xd8"
+        else "image/png"
+    )
+    return f"data:{mime};base64," + base64.b64encode(raw).decode("ascii")
 
 
 def share(part: float, whole: float) -> float:

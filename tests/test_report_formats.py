@@ -199,3 +199,20 @@ def test_feedback_folder_never_breaks_moodles_split() -> None:
         feedback_folder("X", "12", "X_12_assignsubmission_onlinetext")
         == "X_12_assignsubmission_onlinetext"
     )
+
+
+def test_summary_html_has_one_row_per_student_by_name_and_by_score() -> None:
+    """Issue 11 item 9: a table a TA can act on, each row linking to the student's report."""
+    page = summary_html(REPORTS, clusters=[])
+    by_name, _, by_score = page.partition("<details id=by-score>")
+    rows = re.findall(r"<tr><td>([^<]+)</td><td>([^<]+)</td>", by_name.split("id=students")[1])
+    assert [r[0] for r in rows] == [
+        "Ana Kovačević (1)",
+        "Ivan Đurić (2)",
+        "Outside Moodle",
+        "Šime Žić (3)",
+    ], rows
+    assert "href='html/Ivan%20%C4%90uri%C4%87_2.html'" in by_name, "no link to the report"
+    assert "specular" in by_name.split("Ivan Đurić (2)")[1].split("</tr>")[0]
+    scores = re.findall(r"<td class='n'>([0-9.]+) / 100</td>", by_score.split("</details>")[0])
+    assert scores == ["0", "40", "62.5", "95"], scores

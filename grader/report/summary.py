@@ -8,8 +8,11 @@ clusters of look-alike submissions, for a human look. The page is ``templates/su
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
+from urllib.parse import quote
 
+from grader.fsutil import name_sort_key
 from grader.report.model import STATUSES, BatchStats, Report, as_report
 from grader.report.templating import render
 
@@ -147,7 +150,42 @@ def summary_html(
         clusters=list(zip(clusters, _members(clusters, _key_names(rs)), strict=True)),
         kept=list(kept),
         needs_person=needs_person(rs),
+        students=students(rs),
+        by_score=sorted(
+            students(rs), key=lambda row: (row.score is not None, row.score or 0.0, row.name)
+        ),
     )
+
+
+@dataclass(frozen=True)
+class StudentRow:
+    """One row of the per-student table."""
+
+    name: str
+    status: str
+    score: float | None  # None: no grade is written (a person grades it, or our error)
+    max_score: float
+    failed: str
+    link: str  # the student's HTML report, relative to the summary ('' when unknown)
+
+
+def students(reports: Iterable[Report | Mapping[str, Any]]) -> list[StudentRow]:
+    """Every student by name: what a TA scans first, with a link to each report."""
+    rows = []
+    for r in _reports(reports):
+        key = str((r.batch or {}).get("key") or "")
+        failed = ", ".join(c.id for c in r.failed) if r.graded else r.status_word
+        rows.append(
+            StudentRow(
+                _who(r),
+                "needs a person" if r.needs_person else r.status_word,
+                float(r.score) if r.gradable else None,
+                float(r.max_score or 100.0),
+                failed,
+                f"html/{quote(key)}.html" if key else "",
+            )
+        )
+    return sorted(rows, key=lambda row: name_sort_key(row.name))
 
 
 def needs_person(reports: Iterable[Report | Mapping[str, Any]]) -> list[tuple[str, str]]:

@@ -100,6 +100,10 @@ def test_gradescope_results() -> None:
     assert (spec["score"], spec["max_score"], spec["status"]) == (0.0, 15.0, "failed"), spec
     assert "0.40 < 0.90" in spec["output"] and "Hint: use kSpecular" in spec["output"], spec
     assert gs["extra_data"]["student"]["name"] == "Ivan Đurić"
+    # what the text report calls "What looks wrong": the known mistake and its own fix
+    assert "What looks wrong:" in gs["output"] and "No specular term" in gs["output"], gs["output"]
+    assert "Fix: " in gs["output"], gs["output"]
+    assert "What looks wrong" not in to_gradescope(REPORTS[0])["output"], "none on a 95"
 
 
 def test_junit_parses_with_one_testcase_per_check() -> None:

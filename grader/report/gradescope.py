@@ -41,10 +41,17 @@ def to_gradescope(report: Report | Mapping[str, Any]) -> dict[str, Any]:
         f"{r.exercise}: {number(r.score)} / {number(r.max_score)} "
         f"({r.status}{', passed' if r.passed else ''})"
     )
+    lines = [head, *([r.reason] if r.reason else [])]
+    if r.diagnoses:  # the known mistakes named, each with its own fix, as the text report says
+        lines += ["", "What looks wrong:"]
+        for d in r.diagnoses:
+            lines += [f"- {d.title}", f"  Fix: {hint_off_command_line(d.hint)}"]
+    if r.warnings:
+        lines += ["", "Notes:", *(f"- {w}" for w in r.warnings)]
     return {
         "score": r.score,
         "max_score": r.max_score,
-        "output": head + (f"\n{r.reason}" if r.reason else ""),
+        "output": "\n".join(lines),
         "output_format": "text",
         "visibility": "visible",
         "stdout_visibility": "hidden",

@@ -152,6 +152,8 @@ def parse_driver_log(log: str, student_text: str) -> list[Message]:
 
 
 _DECLARED = re.compile(r"\b(?:float|int|bool|u?vec[234]|mat[234]|sampler2D)\s+(\w+)")
+#: Mesa's "syntax error, unexpected '}', expecting ',' or ';'": the ';' is missing on that line.
+_EXPECTING_SEMICOLON = re.compile(r"syntax error, unexpected ([^,]+), expecting (?:',' or )?';'")
 _CONTINUES = (";", "{", "}", ",", "(", "[", "&&", "||", "+", "-", "*", "/", "=", "?", ":")
 
 
@@ -180,6 +182,18 @@ def explain(text: str, messages: list[Message], *, known_names: frozenset[str]) 
                 ),
                 *rest,
             ]
+    hit = _EXPECTING_SEMICOLON.search(first.text)
+    if first.line and hit:  # on the line itself: "c = vec4(1.0) }"
+        token = hit.group(1).strip()
+        return [
+            Message(
+                first.line,
+                f"missing ';' before {token} on line {first.line} ({first.text})",
+                first.severity,
+                first.source_line,
+            ),
+            *rest,
+        ]
     hit = re.search(
         r"`(\w+)' undeclared|'(\w+)' : undeclared|undeclared identifier '?(\w+)", first.text
     )
@@ -237,6 +251,9 @@ def compile_hint(text: str, messages: list[Message], *, known_names: frozenset[s
             f"{', '.join(sorted(unknown))} is not provided by the grader for this exercise; "
             f"the inputs and uniforms you can use are: {', '.join(sorted(known_names))}."
         )
+    if messages and messages[0].text.startswith("missing ';' before"):
+        where = messages[0].text.split(" (", 1)[0].removeprefix("missing ';' ")
+        return f"Add the ';' {where}."
     if messages and messages[0].text.startswith("missing ';'"):
         return f"Add the ';' at the end of line {messages[0].line}."
     return "Fix the first error first: later errors often follow from it."

@@ -315,3 +315,19 @@ def test_render_of_a_shader_that_does_not_compile_leaves_no_folder(tmp_path: Pat
     res = cli("render", str(bad), "--exercise", "normal-mapping", "--out", str(out))
     assert res.returncode == 1 and "does not compile" in res.stderr, res
     assert not out.exists(), f"{out} left behind: {list(out.iterdir())}"
+
+
+def test_a_missing_semicolon_is_named_on_its_own_line(tmp_path: Path) -> None:
+    """Mesa reports "unexpected '}', expecting ',' or ';'" on the line that lacks it when the
+    code goes on after the missing ';' on the same line (the previous-line case is Mesa's
+    usual one: it notices only on the next line)."""
+    src = GOOD_SM.replace(
+        "    vec3 ambient = kAmbient * albedo;", "    vec3 ambient = kAmbient * albedo }"
+    )
+    line = next(i for i, t in enumerate(src.split("\n"), 1) if "albedo }" in t)
+    report = graded(tmp_path, "s.frag", src, exercise="shadow-mapping")
+    first = report["compile_errors"][0]
+    assert first["line"] == line and first["message"].startswith("missing ';' before"), first
+    assert f"Add the ';' before '}}' on line {line}." in report["checks"][0]["hint"], report[
+        "checks"
+    ][0]["hint"]

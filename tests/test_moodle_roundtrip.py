@@ -12,10 +12,12 @@ import datetime as _dt
 import io
 from pathlib import Path
 
+import pytest
 from fake_grader import FAKE, make_zip, shader
 from moodle_importer import STRINGS, ImportRefused, Site, import_grades
 
 from grader.batch import run_batch
+from grader.errors import GraderError
 from grader.report.moodle import grades_csv
 from grader.settings import BATCH_TIMEOUT, Settings
 
@@ -217,3 +219,26 @@ def test_grades_csv_uses_each_reports_time() -> None:
         "2026-12-15T09:00:00+00:00",
     ], rows
     assert [r["Grade"] for r in rows] == ["16.00", "16.00"] and rows[0]["Maximum Grade"] == "20.00"
+
+
+def test_a_wrong_worksheet_is_refused_before_anything_is_graded(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A column named wrongly must not cost a TA the whole batch's time first."""
+    src = make_zip(tmp_path / "d.zip", {f"S_{FIRST_ID}_assignsubmission_file/a.frag": shader("s")})
+    sheet = tmp_path / "w.csv"
+    sheet.write_bytes(_worksheet("en", {}))
+    log = tmp_path / "log"
+    monkeypatch.setenv("FAKE_GRADER_LOG", str(log))
+    with pytest.raises(GraderError, match="no column 'Bodovi'"):
+        run_batch(
+            path=src,
+            out=tmp_path / "o",
+            settings=NM,
+            jobs=1,
+            worksheet=sheet,
+            columns={"grade": "Bodovi"},
+            progress=False,
+            factory=FAKE,
+        )
+    assert not log.exists(), "graded before the worksheet was checked"

@@ -130,7 +130,12 @@ def _cpu_count() -> int:
 
 
 def _check_call(
-    path: Path, out: Path, jobs: int | None, worksheet: Path | None, max_grade: float | None
+    path: Path,
+    out: Path,
+    jobs: int | None,
+    worksheet: Path | None,
+    max_grade: float | None,
+    columns: Mapping[str, str] | None = None,
 ) -> None:
     if not path.exists():
         raise GraderError(f"{path}: no such file or folder")
@@ -140,6 +145,13 @@ def _check_call(
         raise GraderError(f"{worksheet}: no such worksheet file")
     if max_grade is not None and not 0 < max_grade <= 10000:
         raise GraderError(f"--max-grade must be above 0 and at most 10000, got {max_grade:g}")
+    if worksheet is not None:  # its columns now, not after grading 300 students
+        from grader.report import moodle
+
+        try:
+            moodle.fill_worksheet(Path(worksheet).read_bytes(), [], columns=columns)
+        except (OSError, moodle.WorksheetError) as exc:
+            raise GraderError(f"{worksheet}: {exc}") from exc
     if out.exists() and not out.is_dir():
         raise GraderError(f"{out}: exists and is not a folder")
 
@@ -183,7 +195,7 @@ def run_batch(
     """
     t0 = time.monotonic()
     path, out = Path(path), Path(out)
-    _check_call(path, out, jobs, worksheet, max_grade)
+    _check_call(path, out, jobs, worksheet, max_grade, columns)
     out.mkdir(parents=True, exist_ok=True)
     with OutputLock(out):
         tmp_html = _clear_leftovers(out)

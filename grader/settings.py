@@ -25,10 +25,12 @@ PICTURE_SIZE = 256
 #: "half" keeps every other camera of each light, to measure what the pose set buys.
 POSE_SETS = ("all", "half")
 LANGUAGES = ("glsl", "hlsl")
-#: A student at the prompt waits no longer than this (cold grading takes about 1 s).
-CHECK_TIMEOUT = 15.0
-#: Per submission in a batch (warm workers: a normal submission takes about 0.3 s with HTML).
-BATCH_TIMEOUT = 4.0
+#: Seconds one submission may take, the same for `check` (its one-shot child, cold: 1-3 s) and
+#: `batch` (a warm worker: 0.3-2.5 s): a shader that passes `check` is no timeout in a batch,
+#: and a machine loaded to twice its cores still grades a correct shader well inside it.
+TIMEOUT = 15.0
+CHECK_TIMEOUT = TIMEOUT
+BATCH_TIMEOUT = TIMEOUT
 
 
 @dataclass(frozen=True)

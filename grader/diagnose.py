@@ -125,7 +125,7 @@ class Diagnoser:
         finally:
             self.r.release_program(prog)
         if tone is not None:
-            student = RenderSet({k: tone.invert(v) for k, v in student.items()})
+            student = tone.undo(student)
         mine = np.stack([metrics.finite(student[k])[..., :3] for k in self.keys])[self.cover]
         singles = [n for n in self.names if not n.startswith("pair:")]
         dist = self._distances(mine, singles)

@@ -85,8 +85,9 @@ def undo_tone(ev: Evidence) -> Evidence:
     curve = _nm.tone_curve(ev)
     if curve is None:
         return ev
-    linear = RenderSet({k: curve.invert(v) for k, v in ev.student.items()})
-    return dataclasses.replace(ev, student=linear, output=ev.student, tone=curve, cache={})
+    return dataclasses.replace(
+        ev, student=curve.undo(ev.student), output=ev.student, tone=curve, cache={}
+    )
 
 
 @dataclass(frozen=True)

@@ -10,8 +10,9 @@ undone: the checks of terms see the student's renders with the curve inverted, a
 The estimate: the student's renders at each canonical pose (full, ambient only, highlight
 only: _nm.TONE_TERMS) are modelled as g(X c), X the reference's terms (ambient, diffuse,
 specular, the bumped Lambert factor: _nm.bases), c per render and colour channel (the student's
-own weights), g one increasing curve shared by every render and channel. Fitting alternates between g (a monotone piecewise-linear curve through binned means)
-and c (least squares on g's inverse of the render). The curve counts only when it explains the
+own weights), g one increasing curve shared by every render and channel. Fitting alternates
+between g (a monotone piecewise-linear curve through binned means) and c (least squares on g's
+inverse of the render). The curve counts only when it explains the
 render much better than any linear weighting does and is clearly bent; a shader with another
 kind of mistake does not become a function of the reference's terms by bending them.
 """
@@ -19,8 +20,11 @@ kind of mistake does not become a function of the reference's terms by bending t
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any, TypeVar
 
 import numpy as np
+
+R = TypeVar("R", bound=dict[Any, np.ndarray])
 
 #: Knots of the curve: quantiles of the modelled light (24 left the highlight of the specular
 #: check's second render 6-14 % off under a tone map; 96 leave 0.1-2 %).
@@ -36,8 +40,8 @@ HOPELESS = 0.8
 #: ... and bends by at least this share of the output's range away from the straight line
 #: through its ends (a gamma of 2.2 bends by about 0.25 over the lab's range).
 BENT = 0.05
-#: Pixels used per render (a deterministic subsample keeps the fit cheap: about 0.1 s per
-#: submission without a curve, 0.02 s for one whose output is linear).
+#: Pixels a caller passes per render (a deterministic subsample keeps the fit cheap: about
+#: 0.1 s per submission without a curve, 0.02 s for one whose output is linear).
 SAMPLE = 1000
 
 
@@ -58,6 +62,10 @@ class ToneCurve:
         out = np.array(img, np.float32, copy=True)
         out[..., :3] = self.scale * _interp_extrapolated(out[..., :3], self.y, self.x)
         return out
+
+    def undo(self, renders: R) -> R:
+        """Every render of a set with the curve undone, as a set of the same kind."""
+        return type(renders)({k: self.invert(v) for k, v in renders.items()})
 
 
 def _interp_extrapolated(v: np.ndarray, xp: np.ndarray, fp: np.ndarray) -> np.ndarray:
@@ -158,16 +166,14 @@ def estimate(
     """The student's output curve, or None when their output is linear in the reference's
     terms. Per render: ``observed`` (n, 3) output, ``designs`` (3, n, k) the reference's terms
     per channel; ``references``: per reference model, its own renders (n, 3) (a start of the
-    fit, and the units the undone render is brought to). Every render shapes the curve; only
+    fit, and the units the undone render is brought to); about SAMPLE pixels each, the caller
+    picks them. Every render shapes the curve; only
     those ``decides`` marks (default: all) say whether there is one: in a render of one term
     alone some other mistakes are a curve too (another shininess is a power of the highlight)."""
     if not all(np.isfinite(o).all() for o in observed):
         return None  # finite_output's business; a curve through NaN means nothing
-    obs, xs = [], []
-    for o, x in zip(observed, designs, strict=True):
-        step = max(1, len(o) // SAMPLE)
-        obs.append(np.asarray(o[::step], np.float64))
-        xs.append(np.asarray(x[:, ::step], np.float64))
+    obs = [np.asarray(o, np.float64) for o in observed]
+    xs = [np.asarray(x, np.float64) for x in designs]
     if not obs or sum(len(o) for o in obs) < 100:
         return None
 
@@ -193,10 +199,7 @@ def estimate(
     rms_linear = rms(np.concatenate([f.ravel() for f in linear]))
     if rms_linear < 1e-4:
         return None
-    models = [
-        [np.asarray(r[:: max(1, len(r) // SAMPLE)], np.float64) for r in renders]
-        for renders in references
-    ]
+    models = [[np.asarray(r, np.float64) for r in renders] for renders in references]
     best: tuple[float, np.ndarray, np.ndarray, list[np.ndarray]] | None = None
     # starts: each reference's own weights (a curve on the lab's lighting is found at once)
     # and the student's linear weights (constants of their own)

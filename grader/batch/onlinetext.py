@@ -140,15 +140,10 @@ def code_of(text: str) -> tuple[str, str]:
     after = sum(1 for line in lines[end + 1 :] if line.strip())
     if not before and not after:
         return text, ""  # only comments around it: the text is the shader as it is
-    left = [
-        *([f"{before} line{'s' if before != 1 else ''} before #version"] if before else []),
-        *(
-            [f"{after} line{'s' if after != 1 else ''} after the last closing brace"]
-            if after
-            else []
-        ),
-    ]
+    left = []
+    if before:
+        left.append(f"{before} line{'s' if before != 1 else ''} before #version")
+    if after:
+        left.append(f"{after} line{'s' if after != 1 else ''} after the last closing brace")
     code = "\n".join(lines[start : end + 1]).rstrip() + "\n"
-    return code, "the shader was taken out of the text around it (" + " and ".join(
-        left
-    ) + " left out)"
+    return code, f"the shader was taken out of the text around it ({' and '.join(left)} left out)"

@@ -188,9 +188,8 @@ def run_batch(
     entered in ``worksheet`` (by default those rows are kept and listed). ``max_grade``: the
     Moodle assignment's maximum grade (grades.csv is out of it; default the rubric's 100).
     ``columns``: worksheet columns by header, role -> name, where the order and contents do not
-    find them (see docs/moodle.md). ``progress``: True a
-    bar, False plain lines, None a bar on a
-    terminal. ``factory``: ``"module:Name"`` or ``"/file.py:Name"``, called as
+    find them (see docs/moodle.md). ``progress``: True a bar, False plain lines, None a bar on
+    a terminal. ``factory``: ``"module:Name"`` or ``"/file.py:Name"``, called as
     ``factory(settings)`` in each worker. Raises GraderError when called wrongly.
     """
     t0 = time.monotonic()

@@ -224,10 +224,10 @@ def tone_curve(ev: Evidence) -> tone.ToneCurve | None:
         for variant, (use, decide) in TONE_TERMS.items():
             for pose in ev.canonical:
                 cov = np.flatnonzero(ev.covered(pose).ravel())
-                pick = cov[:: max(1, len(cov) // tone.SAMPLE)]  # the pixels the fit uses
-                sub = np.isin(cov, pick)
+                step = max(1, len(cov) // tone.SAMPLE)
+                pick = cov[::step]  # the pixels the fit uses
                 terms = [bases(ev, n, variant, pose) for n in names]
-                cols = [t[k][sub] for k in use for t in (terms if k == "S" else terms[:1])]
+                cols = [t[k][::step] for k in use for t in (terms if k == "S" else terms[:1])]
                 designs.append(np.stack([c.T for c in cols], axis=-1).astype(np.float64))
                 for renders, name in zip(references, names, strict=True):
                     img = metrics.finite(ev.refs[name].at(variant, pose))[..., :3]

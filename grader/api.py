@@ -13,7 +13,7 @@ from typing import Any
 from grader import paths
 from grader.errors import ExitStatus, GraderError, UsageError
 from grader.report.model import Report
-from grader.settings import CHECK_TIMEOUT, DEFAULT_SIZE, Settings
+from grader.settings import DEFAULT_SIZE, Settings
 from grader.submission import Submission, SubmissionError, detect_exercise, load, read_bytes
 
 RENDER_SIZE = 512
@@ -188,12 +188,13 @@ def check(
     exercise: str | None = None,
     size: int = DEFAULT_SIZE,
     rubric: Path | None = None,
-    timeout: float = CHECK_TIMEOUT,
+    timeout: float | None = None,
     html: Path | None = None,
     language: str | None = None,
     entry: str | None = None,
 ) -> Report:
-    """Grade one file. The GL work runs in a child process with a wall-clock limit.
+    """Grade one file. The GL work runs in a child process, within a CPU-time limit:
+    ``timeout`` seconds, or by default derived from the reference's cost (grader.limits).
 
     A student's failure (unreadable file, compile error, timeout) is a report; a wrong call
     (missing file, unknown exercise, broken rubric) raises UsageError / ConfigError.
@@ -246,14 +247,14 @@ def check(
     try:
         answer = worker.grade_in_worker(settings, source=data, submission=name, html=html)
         return Report.from_json(answer)
-    except worker.ChildTimeout:
+    except worker.ChildTimeout as exc:
         report = failure_report(
             exercise=settings.exercise,
             submission=name,
             status="timeout",
             rubric=rules,
-            message=f"grading took longer than {settings.timeout:g} s: the shader is too slow "
-            "(long loops?)",
+            message=str(exc),
+            time_limit=exc.limit,
         )
     except worker.ChildFailed as exc:
         if exc.kind in OUR_ERRORS:  # broken scene data, no EGL: ours, exit 2, one line

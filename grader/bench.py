@@ -154,7 +154,7 @@ def bench(*, exercise: str, n: int = 40, repeat: int = 7, jobs: int | None = Non
     alone make the peak-memory figure of the children."""
     from grader.batch import run_batch
     from grader.engine import Grader
-    from grader.settings import BATCH_TIMEOUT, Settings
+    from grader.settings import Settings
 
     cases = [
         c
@@ -187,7 +187,7 @@ def bench(*, exercise: str, n: int = 40, repeat: int = 7, jobs: int | None = Non
         run_batch(
             path=folder,
             out=Path(tmp) / "out",
-            settings=Settings(exercise=exercise, timeout=BATCH_TIMEOUT),
+            settings=Settings(exercise=exercise),
             jobs=jobs,
             progress=False,
         )

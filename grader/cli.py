@@ -15,10 +15,10 @@ from typing import Any
 
 import click
 
-from grader import __version__, api
+from grader import __version__, api, limits
 from grader.errors import ExitStatus, GraderError, UsageError
 from grader.paths import EXERCISES
-from grader.settings import BATCH_TIMEOUT, SIZE_RANGE, Settings, field_default
+from grader.settings import SIZE_RANGE, Settings, field_default
 
 EXERCISE = click.Choice(EXERCISES)
 #: The shell's convention for a command stopped by Ctrl-C (128 + SIGINT).
@@ -89,16 +89,18 @@ def _language_options(fn: Any) -> Any:
     )(fn)
 
 
-def _grading_options(*, timeout: float, what: str) -> Any:
+def _grading_options(*, what: str) -> Any:
     """--size, --rubric and --timeout of the grading commands, with Settings' defaults."""
 
     def add(fn: Any) -> Any:
         fn = click.option(
             "--timeout",
             type=click.FloatRange(0.1, 3600),
-            default=timeout,
-            show_default=True,
-            help=f"Seconds before {what}.",
+            default=field_default("timeout"),
+            metavar="SECONDS",
+            help=f"CPU seconds before {what} (default: {limits.FACTOR:g} times what the "
+            f"reference's renders take on this machine, at least {limits.FLOOR:g}; "
+            "the report states it).",
         )(fn)
         fn = click.option(
             "--size",
@@ -184,7 +186,7 @@ def render(
     type=click.Path(path_type=Path, dir_okay=False),
     help="Also write a self-contained HTML report with pictures.",
 )
-@_grading_options(timeout=field_default("timeout"), what="a submission counts as too slow")
+@_grading_options(what="the submission counts as too slow")
 @_language_options
 @click.pass_context
 def check(
@@ -195,7 +197,7 @@ def check(
     html: Path | None,
     rubric: Path | None,
     size: int,
-    timeout: float,
+    timeout: float | None,
     language: str | None,
     entry: str | None,
 ) -> None:
@@ -272,7 +274,7 @@ def check(
     help="A worksheet column by its header, where Moodle's order does not find it "
     "(roles: identifier, grade, maxgrade, lastmodified, feedback); repeatable.",
 )
-@_grading_options(timeout=BATCH_TIMEOUT, what="one submission counts as too slow")
+@_grading_options(what="one submission counts as too slow")
 @click.option(
     "--progress/--no-progress",
     default=None,
@@ -287,7 +289,7 @@ def batch(
     overwrite: bool,
     max_grade: float | None,
     columns: tuple[str, ...],
-    timeout: float,
+    timeout: float | None,
     size: int,
     rubric: Path | None,
     progress: bool | None,

@@ -9,14 +9,17 @@ student is much nearer still to the pair made at once than to either alone.
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
 
-from grader import metrics, paths
+from grader import arraystore, metrics, paths
 from grader.checks import RenderSet
 from grader.errors import ConfigError
 from grader.frontend import Prepared
 from grader.mistakes import Mistake, Pair, pairs
-from grader.references import load_sets, reference_files, render_set, save_sets
+from grader.references import reference_files, render_set
 from grader.render import Renderer, ShaderBuildError
 from grader.report.model import Diagnosis
 from grader.scene import Pose, Scene
@@ -61,24 +64,41 @@ class Diagnoser:
         self.mistakes = mistakes
         self.pairs: tuple[Pair, ...] = pairs(mistakes)
         self.variants = VARIANTS[scene.exercise]
-        cache = paths.cache_dir() / f"diagnosis-{scene.exercise}-{key}.sga"
-        sets = load_sets(cache)
-        if sets is None:
-            sets = self._render_all()
-            save_sets(cache, sets)
         analysis = renderer.analysis_program()
         cover = {p.name: renderer.render(analysis, p)[..., 3] > 0.5 for p in canonical}
         self.keys = [(v, p.name) for p in canonical for v in self.variants]
-        self.names = list(sets)
-        self.index = {n: i for i, n in enumerate(self.names)}
         self.cover = np.stack([cover[k[1]] for k in self.keys])  # (renders, h, w)
         # weight of each covered pixel: 1 / (its render's covered pixels x renders x channels)
         per_render = np.maximum(self.cover.sum(axis=(1, 2)), 1) * len(self.keys) * 3
         self.weights = (np.ones(self.cover.shape, np.float32) / per_render[:, None, None])[
             self.cover
         ]
-        stack = np.stack([np.stack([sets[n][k] for k in self.keys]) for n in self.names])
-        self.stack = stack.astype(np.float32)[:, self.cover]  # (sets, covered pixels, 3)
+        #: (sets, covered pixels, 3), float16 as rendered: the disk cache holds it packed, so
+        #: a cold process reads one array instead of stacking 90 render sets (0.6 s)
+        cache = paths.cache_dir() / f"diagnosis-{scene.exercise}-{key}.sga"
+        self.names, self.stack = self._packed(cache)
+        self.index = {n: i for i, n in enumerate(self.names)}
+
+    def _packed(self, cache: Path) -> tuple[list[str], np.ndarray]:
+        data = arraystore.load(cache)
+        if data is not None and {"names", "stack"} <= data.keys():
+            try:
+                names = json.loads(data["names"].tobytes())
+            except ValueError:
+                names = None
+            stack = data["stack"]
+            if (
+                isinstance(names, list)
+                and stack.shape == (len(names), int(self.cover.sum()), 3)
+                and stack.dtype == np.float16
+            ):
+                return [str(n) for n in names], stack
+        sets = self._render_all()
+        names = list(sets)
+        stack = np.stack([np.stack([sets[n][k] for k in self.keys])[self.cover] for n in names])
+        blob = np.frombuffer(json.dumps(names).encode(), dtype=np.uint8)
+        arraystore.save(cache, {"names": blob, "stack": stack})
+        return names, stack
 
     def _render_all(self) -> dict[str, RenderSet]:
         sources = {

@@ -17,10 +17,11 @@ from typing import Any, TypeVar, cast
 
 import numpy as np
 
-from grader import checks, digest, gl, interface, loops, metrics
+from grader import checks, digest, gl, interface, limits, loops, metrics
 from grader.checks import Evidence, RenderSet
 from grader.diagnose import Diagnoser
 from grader.frontend import prepare
+from grader.limits import TimeLimit
 from grader.mistakes import load_mistakes
 from grader.pictures import Picture, Pictures
 from grader.references import Fixed, make_fixed, render_set
@@ -131,18 +132,25 @@ class Grader:
 
     def fixed(self) -> Fixed:
         if self._fixed is None:
-            self._fixed = make_fixed(
-                self.renderer, self.scene, self.canonical, self.exercise, key=self.cache_key
-            )
+            with limits.paused():  # made once per machine: never charged to a student
+                self._fixed = make_fixed(
+                    self.renderer, self.scene, self.canonical, self.exercise, key=self.cache_key
+                )
         return self._fixed
 
     def diagnoser(self) -> Diagnoser:
         if self._diagnoser is None:
-            small = Renderer(self.ctx, self.scene, size=DIAGNOSIS_SIZE)
-            self._diagnoser = Diagnoser(
-                small, self.scene, self.canonical, self.mistakes, key=self.cache_key
-            )
+            with limits.paused():
+                small = Renderer(self.ctx, self.scene, size=DIAGNOSIS_SIZE)
+                self._diagnoser = Diagnoser(
+                    small, self.scene, self.canonical, self.mistakes, key=self.cache_key
+                )
         return self._diagnoser
+
+    def time_limit(self) -> TimeLimit:
+        """How long one submission may take here: ``--timeout``, else derived from what the
+        reference's renders cost on this machine at this size (see grader.limits)."""
+        return limits.derive(self.fixed().reference_cpu, self.settings.timeout)
 
     def warm(self) -> None:
         """Make every student-independent render now (batch workers: before timing starts)."""
@@ -269,6 +277,7 @@ class Grader:
             renderer=self.info,
             size=self.size,
             timings={k: round(v, 4) for k, v in timings.items()},
+            time_limit=self.time_limit(),
         )
         return Graded(report, shots)
 

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from grader import images, metrics
+from grader import images, limits, metrics
 from grader.frontend import Prepared
 from grader.references import reference_files
 from grader.render import Renderer
@@ -50,14 +50,18 @@ class Pictures:
 
     def _reference(self, name: str) -> dict[str, tuple[np.ndarray, bytes]]:
         if name not in self._refs:
-            prog = self.r.own_program(reference_files(self.r.scene.exercise)[name])
-            shots = {}
-            for pose in self.canonical:
-                img = self.r.render(prog, pose)
-                shots[pose.name] = (img, images.to_web_bytes(img))
-            self.r.release_program(prog)
-            self._refs[name] = shots
+            with limits.paused():  # the reference's pictures are not the student's time
+                self._refs[name] = self._render_reference(name)
         return self._refs[name]
+
+    def _render_reference(self, name: str) -> dict[str, tuple[np.ndarray, bytes]]:
+        prog = self.r.own_program(reference_files(self.r.scene.exercise)[name])
+        shots = {}
+        for pose in self.canonical:
+            img = self.r.render(prog, pose)
+            shots[pose.name] = (img, images.to_web_bytes(img))
+        self.r.release_program(prog)
+        return shots
 
     def make(self, prepared: Prepared, reference: str) -> list[Picture]:
         refs = self._reference(reference)

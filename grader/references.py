@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from grader import arraystore, paths
+from grader import arraystore, limits, paths
 from grader.checks import RenderSet
 from grader.errors import ConfigError
 from grader.render import Program, Renderer
@@ -95,8 +95,14 @@ class Fixed:
     #: the references as each correct reading renders them, by name ("blinn" + reading)
     readings: dict[str, RenderSet]
     gbuffer: dict[str, np.ndarray]  # pose name -> analysis.frag output
+    #: CPU seconds the first reference's render set took here (the time limit's unit)
+    reference_cpu: float | None = None
     #: values the checks derive from the above (masks, reference shading), kept across students
     derived: dict[tuple[Any, ...], Any] = field(default_factory=dict)
+
+
+#: Where the reference's cost is kept among the cached render sets.
+COST = ("cpu", "reference")
 
 
 def make_fixed(
@@ -105,11 +111,13 @@ def make_fixed(
     """From the disk cache when its key matches, else rendered (and cached)."""
     cache = paths.cache_dir() / f"references-{exercise}-{key}.sga"
     sets = load_sets(cache)
-    if sets is None or "gbuffer" not in sets or "template" not in sets:
+    if sets is None or not {"gbuffer", "template", "cost"} <= sets.keys():
         sets = {}
         for name, f in reference_files(exercise).items():
             prog = r.own_program(f)
+            t = limits.cpu_seconds()
             sets[f"reference:{name}"] = render_set(r, prog, scene, canonical)
+            sets.setdefault("cost", RenderSet({COST: np.array([limits.cpu_seconds() - t])}))
             r.release_program(prog)
             for reading in scene.readings:
                 text = f.read_text(encoding="utf-8")
@@ -133,6 +141,7 @@ def make_fixed(
         template=sets["template"],
         readings={k.split(":", 1)[1]: v for k, v in sets.items() if k.startswith("reading:")},
         gbuffer={pose: img for (_, pose), img in sets["gbuffer"].items()},
+        reference_cpu=float(sets["cost"][COST].reshape(-1)[0]),
     )
 
 

@@ -25,12 +25,6 @@ PICTURE_SIZE = 256
 #: "half" keeps every other camera of each light, to measure what the pose set buys.
 POSE_SETS = ("all", "half")
 LANGUAGES = ("glsl", "hlsl")
-#: Seconds one submission may take, the same for `check` (its one-shot child, cold: 1-3 s) and
-#: `batch` (a warm worker: 0.3-2.5 s): a shader that passes `check` is no timeout in a batch,
-#: and a machine loaded to twice its cores still grades a correct shader well inside it.
-TIMEOUT = 15.0
-CHECK_TIMEOUT = TIMEOUT
-BATCH_TIMEOUT = TIMEOUT
 
 
 @dataclass(frozen=True)
@@ -41,7 +35,9 @@ class Settings:
     size: int = DEFAULT_SIZE
     rubric: Path | None = None
     pose_set: str = "all"
-    timeout: float = CHECK_TIMEOUT
+    #: CPU seconds one submission may use; None: derived from the reference's cost here,
+    #: the same rule for `check` and `batch` (grader.limits)
+    timeout: float | None = None
     language: str | None = None  # None: detected per file
     entry: str | None = None  # HLSL entry point; None: from the technique
 
@@ -61,7 +57,7 @@ class Settings:
             raise UsageError(
                 f"unknown pose set {self.pose_set!r}; choose one of: {', '.join(POSE_SETS)}"
             )
-        if not self.timeout > 0:
+        if self.timeout is not None and not self.timeout > 0:
             raise UsageError(f"--timeout must be positive, got {self.timeout}")
         if self.language is not None and self.language not in LANGUAGES:
             raise UsageError(f"unknown language {self.language!r}; choose glsl or hlsl")

@@ -21,7 +21,8 @@ The worker reads on stdin::
 and answers on its original stdout (its own stdout goes to stderr, so that what a GL driver
 prints cannot corrupt the answers)::
 
-    {"type": "ready", "cache_key": "...", "pid": 123}       the Grader exists
+    {"type": "ready", "cache_key": "...", "pid": 123,       the Grader exists, and how long
+     "time_limit": {...}}                                   one submission may take
     {"type": "fatal", "kind": "ConfigError", "message": "ConfigError: ...", "traceback": "..."}
     {"type": "result", "id": "...", "value": ...}           a report, or what the call returned
     {"type": "error", "id": "...", "kind": "...", "message": "...", "traceback": "..."}
@@ -46,7 +47,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import IO, Any
 
-from grader import gl
+from grader import gl, limits
+from grader.limits import TimeLimit
 from grader.settings import Settings
 
 #: What a worker grades with: called as ``factory(settings)``.
@@ -57,10 +59,30 @@ MAX_REPLY_BYTES = 64 * 1024 * 1024
 REAP_TIMEOUT = 5.0
 #: After its answers pipe closed, how long a worker may take to exit by itself.
 EXIT_GRACE = 0.5
+#: How long a worker may take to import, create its Grader and warm it (the first run on a
+#: machine renders the references: not the student's time).
+STARTUP_TIMEOUT = 120.0
 
 
 class ChildTimeout(Exception):
     """The worker ran past its limit and was killed."""
+
+    def __init__(self, message: str, limit: TimeLimit | None = None) -> None:
+        super().__init__(message)
+        self.limit = limit
+
+
+def over_limit_text(limit: TimeLimit, *, cpu: bool, seconds: float) -> str:
+    """Why a worker was stopped, for the report."""
+    if cpu:
+        return (
+            f"grading used more than its limit of {limit.cpu:g} s of CPU time: the shader is too "
+            "slow to render (an endless or very long loop?)"
+        )
+    return (
+        f"no answer after {seconds:.0f} s on the clock (the backstop for a limit of "
+        f"{limit.cpu:g} s of CPU time): the grading hung"
+    )
 
 
 class ChildFailed(Exception):
@@ -165,9 +187,17 @@ def _grade(grader: Any, req: dict[str, Any]) -> Any:
     return report.to_json()
 
 
+def _time_limit(grader: Any, settings: Settings) -> TimeLimit:
+    """The grader's own limit (derived from its reference's cost), else ``--timeout`` or the
+    floor for a grader that measures none."""
+    own = getattr(grader, "time_limit", None)
+    return own() if callable(own) else limits.derive(None, settings.timeout)
+
+
 def serve(requests: IO[bytes], answers: IO[bytes]) -> int:
     """The worker's loop: set up from the first line, then answer each request, until EOF."""
     grader: Any = None
+    limit: TimeLimit | None = None
     try:
         setup = json.loads(requests.readline() or b"{}")
         if setup.get("factory"):
@@ -175,11 +205,15 @@ def serve(requests: IO[bytes], answers: IO[bytes]) -> int:
             grader = load_object(setup["factory"])(settings)
             if setup.get("warm") and callable(getattr(grader, "warm", None)):
                 grader.warm()  # the student-independent renders, before any clock runs
+            limit = _time_limit(grader, settings)
     except BaseException as exc:  # anything: report it, the parent decides
         _send(answers, {"type": "fatal", **_failure(exc)})
         return 3
-    cache_key = str(getattr(grader, "cache_key", ""))
-    _send(answers, {"type": "ready", "cache_key": cache_key, "pid": os.getpid()})
+    key = str(getattr(grader, "cache_key", ""))
+    ready: dict[str, Any] = {"type": "ready", "cache_key": key, "pid": os.getpid()}
+    if limit is not None:
+        ready["time_limit"] = limit.to_json()
+    _send(answers, ready)
     try:
         for line in requests:
             if not line.strip():
@@ -189,7 +223,8 @@ def serve(requests: IO[bytes], answers: IO[bytes]) -> int:
                 if "call" in req:
                     value = load_object(req["call"])(**req.get("kwargs", {}))
                 else:
-                    value = _grade(grader, req)
+                    with limits.enforced(limit.cpu) if limit else contextlib.nullcontext():
+                        value = _grade(grader, req)
                 _send(answers, {"type": "result", "id": req.get("id"), "value": value})
             except Exception as exc:
                 _send(answers, {"type": "error", "id": req.get("id"), **_failure(exc)})
@@ -407,10 +442,14 @@ class WorkerProcess:
 # -- one-shot workers for check and render -----------------------------------------------------
 
 
-def _one_shot(setup: dict[str, Any], request: dict[str, Any], timeout: float) -> Any:
-    """Start a worker, send it one request, return its answer's value; always kill it."""
+def _one_shot(setup: dict[str, Any], request: dict[str, Any], wall: float | None) -> Any:
+    """Start a worker, send it one request, return its answer's value; always kill it.
+    ``wall``: seconds for the answer once the worker is ready; None: the backstop of the time
+    limit the worker states (its CPU limit is the kernel's to enforce)."""
     worker = WorkerProcess.spawn() if gl.context_created() else WorkerProcess.fork()
-    deadline = time.monotonic() + timeout
+    deadline = time.monotonic() + STARTUP_TIMEOUT
+    limit: TimeLimit | None = None
+    started = 0.0
     sel = selectors.DefaultSelector()
     try:
         worker.send(setup)
@@ -421,7 +460,12 @@ def _one_shot(setup: dict[str, Any], request: dict[str, Any], timeout: float) ->
         while True:
             left = deadline - time.monotonic()
             if left <= 0:
-                raise ChildTimeout(f"no result after {timeout:.1f} s")
+                if not started:
+                    raise ChildFailed(f"the worker did not start within {STARTUP_TIMEOUT:g} s")
+                spent = time.monotonic() - started
+                if limit is not None:
+                    raise ChildTimeout(over_limit_text(limit, cpu=False, seconds=spent), limit)
+                raise ChildTimeout(f"no result after {spent:.1f} s")
             if worker.wants_write:
                 worker.flush()
             if not sel.select(min(left, 0.05) if worker.wants_write else left):
@@ -433,6 +477,13 @@ def _one_shot(setup: dict[str, Any], request: dict[str, Any], timeout: float) ->
             for msg in msgs:
                 mtype = msg.get("type") if isinstance(msg, dict) else None
                 if mtype == "ready":
+                    try:
+                        limit = stated_limit(msg)
+                    except ProtocolError as exc:
+                        raise ChildFailed(str(exc)) from None
+                    started = time.monotonic()
+                    backstop = wall if wall is not None else limit.wall if limit else None
+                    deadline = started + (backstop if backstop is not None else STARTUP_TIMEOUT)
                     continue
                 if mtype == "result":
                     return msg.get("value")
@@ -442,10 +493,21 @@ def _one_shot(setup: dict[str, Any], request: dict[str, Any], timeout: float) ->
                     )
                 raise ChildFailed("the worker sent an invalid answer")
             if eof:
+                if worker.poll(EXIT_GRACE) == -signal.SIGXCPU and limit is not None:
+                    spent = time.monotonic() - started
+                    raise ChildTimeout(over_limit_text(limit, cpu=True, seconds=spent), limit)
                 raise ChildFailed(worker.why_eof())
     finally:
         sel.close()
         worker.kill()
+
+
+def stated_limit(ready: dict[str, Any]) -> TimeLimit | None:
+    """The time limit a worker's ready message states (None: it grades nothing)."""
+    try:
+        return TimeLimit.from_json(ready["time_limit"]) if "time_limit" in ready else None
+    except ValueError as exc:
+        raise ProtocolError(f"the worker stated a bad time limit: {exc}") from None
 
 
 def grade_in_worker(
@@ -456,8 +518,9 @@ def grade_in_worker(
     html: Path | None,
     factory: str = DEFAULT_FACTORY,
 ) -> dict[str, Any]:
-    """Grade one file in a one-shot worker within ``settings.timeout``: the report's JSON (the
-    caller validates it). ``html``: the worker writes the HTML report there, with pictures.
+    """Grade one file in a one-shot worker within the time limit it states: the report's JSON
+    (the caller validates it). ``html``: the worker writes the HTML report there, with
+    pictures.
 
     Raises ChildTimeout when the limit passed, ChildFailed when the worker died or raised.
     """
@@ -469,7 +532,7 @@ def grade_in_worker(
             "submission": submission,
             "html": str(html) if html is not None else None,
         },
-        settings.timeout,
+        None,
     )
     if not isinstance(value, dict):
         raise ChildFailed(f"the worker answered a {type(value).__name__}, not a report")

@@ -4,7 +4,8 @@
 Behaviour by the source's content: ``HANG`` sleeps forever, ``CRASH`` kills the process with
 SIGSEGV, ``RAISE`` raises, ``BADREPORT`` returns a report that is not SPEC §3, ``CLOSEPIPE``
 closes the worker's answers and sleeps, ``GRANDCHILD`` starts a sleeping child (its pid
-appended to the file ``FAKE_GRADER_PIDS``) and sleeps, ``SCORE=<x>`` scores x out of 100;
+appended to the file ``FAKE_GRADER_PIDS``) and sleeps, ``SPIN`` uses CPU forever,
+``SLEEP=<s>`` sleeps s seconds (slow on the clock, no CPU) first, ``SCORE=<x>`` scores x out of 100;
 otherwise 100 when the source has ``void main``, else a compile error.
 Environment: ``FAKE_GRADER_LOG`` (a file: one line per finished grade, "pid<TAB>submission"),
 ``FAKE_GRADER_DELAY`` (seconds per grade), ``FAKE_GRADER_KEY`` (its cache_key),
@@ -127,6 +128,11 @@ class FakeGrader:
         if "HANG" in text:
             while True:
                 time.sleep(1)
+        if "SPIN" in text:
+            while True:
+                pass
+        if m := re.search(r"SLEEP=(\d+(?:\.\d+)?)", text):
+            time.sleep(float(m.group(1)))
         if "CRASH" in text:
             os.kill(os.getpid(), signal.SIGSEGV)
         if "RAISE" in text:

@@ -329,7 +329,7 @@ def test_a_project_zip_in_an_upload_is_opened_and_its_shader_graded(tmp_path: Pa
     from fake_grader import FAKE
 
     from grader.batch import run_batch
-    from grader.settings import BATCH_TIMEOUT, Settings
+    from grader.settings import Settings
 
     project = _zip_bytes(
         {
@@ -350,7 +350,7 @@ def test_a_project_zip_in_an_upload_is_opened_and_its_shader_graded(tmp_path: Pa
     res = run_batch(
         path=z,
         out=tmp_path / "out",
-        settings=Settings(exercise="normal-mapping", timeout=BATCH_TIMEOUT),
+        settings=Settings(exercise="normal-mapping"),
         jobs=1,
         progress=False,
         factory=FAKE,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 import zipfile
 from pathlib import Path
 
@@ -11,9 +12,9 @@ from fake_grader import FAKE, make_zip, shader
 
 from grader.batch import run_batch
 from grader.errors import GraderError
-from grader.settings import BATCH_TIMEOUT, Settings
+from grader.settings import Settings
 
-NM = Settings(exercise="normal-mapping", timeout=BATCH_TIMEOUT)
+NM = Settings(exercise="normal-mapping")
 
 
 def _download(tmp_path: Path) -> Path:
@@ -75,7 +76,8 @@ def test_batch_survives_hang_crash_and_bad_reports(
     assert "2 times" in by_name["Kruno Crash"]["message"]
     assert "bad report" in by_name["Bora Bad"]["message"], by_name["Bora Bad"]["message"]
     assert "found: report.pdf" in by_name["Šime Žić"]["message"]
-    assert "after 2 s" in by_name["Hana Hang"]["message"]
+    hang = by_name["Hana Hang"]["message"]
+    assert "no answer after 6 s on the clock" in hang and "limit of 2 s of CPU time" in hang, hang
     assert by_name["Ivan Đurić"]["submission"] == (
         "Ivan Đurić_100002_assignsubmission_file_/src/a.frag"
     )
@@ -147,6 +149,37 @@ def test_a_timeout_is_kept_unless_the_rerun_allows_more_time(tmp_path: Path) -> 
     longer = run_batch(settings=NM.replace(timeout=0.8), **kw)  # type: ignore[arg-type]
     assert (longer.graded, longer.regraded) == (1, 1), longer
     assert longer.regrade_reason == "re-grading 1 that timed out, with more time", longer
+
+
+def test_the_limit_is_cpu_time_not_the_clock(tmp_path: Path) -> None:
+    """A submission slow on the clock but light on the CPU is graded; one that uses the CPU
+    past the limit is stopped by the kernel (SIGXCPU) and is a timeout naming the limit."""
+    src = make_zip(
+        tmp_path / "d.zip",
+        {
+            "Spo Ri_1_assignsubmission_file/a.frag": shader("SLEEP=2.5"),
+            "Vr Ti_2_assignsubmission_file/a.frag": shader("SPIN"),
+        },
+    )
+    t0 = time.monotonic()
+    res = run_batch(
+        path=src,
+        out=tmp_path / "out",
+        settings=NM.replace(timeout=1.0),  # the backstop on the clock: 3 s
+        jobs=2,
+        progress=False,
+        factory=FAKE,
+    )
+    took = time.monotonic() - t0
+    results = json.loads((tmp_path / "out" / "results.json").read_text(encoding="utf-8"))
+    by_name = {r["student"]["name"]: r for r in results["submissions"]}
+    assert by_name["Spo Ri"]["status"] == "graded", by_name["Spo Ri"]
+    spin = by_name["Vr Ti"]
+    assert spin["status"] == "timeout", spin["status"]
+    assert "more than its limit of 1 s of CPU time" in spin["message"], spin["message"]
+    assert spin["time_limit"]["cpu_seconds"] == 1.0 and spin["time_limit"]["given"], spin
+    assert took < 2.9 + 5, f"the CPU limit stopped the spinning worker after {took:.1f} s"
+    assert res.ungradable == 1, res
 
 
 def test_plain_folder_and_output_inside_input(tmp_path: Path) -> None:

@@ -16,10 +16,10 @@ from fake_grader import FAKE, make_zip, shader
 
 from grader.batch import BatchBusy, BatchResult, run_batch
 from grader.report.moodle import feedback_html
-from grader.settings import BATCH_TIMEOUT, Settings
+from grader.settings import Settings
 
 ROOT = Path(__file__).resolve().parents[1]
-NM = Settings(exercise="normal-mapping", timeout=BATCH_TIMEOUT)
+NM = Settings(exercise="normal-mapping")
 
 
 def _zip(tmp_path: Path, n: int, *, extra: dict[str, bytes] | None = None) -> Path:

@@ -19,9 +19,9 @@ from moodle_importer import STRINGS, ImportRefused, Site, import_grades
 from grader.batch import run_batch
 from grader.errors import GraderError
 from grader.report.moodle import grades_csv
-from grader.settings import BATCH_TIMEOUT, Settings
+from grader.settings import Settings
 
-NM = Settings(exercise="normal-mapping", timeout=BATCH_TIMEOUT)
+NM = Settings(exercise="normal-mapping")
 STUDENTS = 300
 FIRST_ID = 500001
 EXPORTED = "Monday, 2 December 2024, 10:15 AM"  # userdate() of the export, English

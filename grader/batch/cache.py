@@ -76,7 +76,7 @@ def why_stale(
     grader_key: str | None,
     source_sha256: str | None,  # None: there is nothing to grade
     origin: str,
-    timeout: float,
+    timeout: float | None,  # this run's CPU limit (None: not known yet, nothing to time)
 ) -> str | None:
     """None when ``stored`` is current; else why not, one of REASONS' keys."""
     batch = stored.batch
@@ -84,7 +84,12 @@ def why_stale(
         return "retry"
     if batch.get("cache_key") == key:
         given = batch.get("timeout")
-        if stored.report.status == "timeout" and isinstance(given, int | float) and timeout > given:
+        if (
+            stored.report.status == "timeout"
+            and timeout is not None
+            and isinstance(given, int | float)
+            and timeout > given
+        ):
             return "timeout"
         return None
     if source_sha256 is None or batch.get("source_sha256") != source_sha256:

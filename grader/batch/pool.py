@@ -1,7 +1,9 @@
 """A fixed number of grading workers (:mod:`grader.worker`), fed one submission at a time.
 
-The parent only ever parses JSON from a worker. A worker whose submission runs past the
-timeout is killed with its process group and replaced; one that dies, closes its answers or
+The parent only ever parses JSON from a worker. Each worker states its time limit when it is
+ready (grader.limits): the kernel ends one whose submission uses more CPU time than that, and
+the parent kills one that gives no answer within the limit's wall-clock backstop; either is
+replaced, its submission a timeout; one that dies, closes its answers or
 breaks the protocol is replaced and its submission tried once more on a fresh worker (it may
 have been the worker, not the shader). No wait here is unbounded: every select has a deadline
 and every kill a reaping limit.
@@ -11,6 +13,7 @@ from __future__ import annotations
 
 import base64
 import selectors
+import signal
 import subprocess
 import time
 from collections import deque
@@ -19,12 +22,18 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any
 
+from grader import limits
 from grader.errors import EnvironmentProblem
+from grader.limits import TimeLimit
 from grader.settings import Settings
-from grader.worker import ProtocolError, WorkerProcess
+from grader.worker import (
+    STARTUP_TIMEOUT,
+    ProtocolError,
+    WorkerProcess,
+    over_limit_text,
+    stated_limit,
+)
 
-#: How long a worker may take to import, create its Grader and warm it.
-STARTUP_TIMEOUT = 120.0
 #: Start failures in a row (no worker ready in between) before the batch gives up.
 MAX_START_FAILURES = 3
 #: Tries of one submission when its worker dies (not when it times out).
@@ -68,6 +77,7 @@ class _Slot:
     job: Job | None = None
     started: float = 0.0
     writing: bool = False  # its request pipe is registered for writing
+    limit: TimeLimit | None = None  # as the worker stated it when ready
 
 
 Events = list[tuple[_Slot, str, Any]]
@@ -88,7 +98,8 @@ class WorkerPool:
         self.settings = settings
         self.factory = factory
         self.n = max(1, workers)
-        self.timeout = settings.timeout
+        #: what the first ready worker stated (each worker's own is enforced on it)
+        self.limit: TimeLimit | None = None
         self.startup_timeout = startup_timeout
         self.log_dir = log_dir
         self.sel = selectors.DefaultSelector()
@@ -179,7 +190,7 @@ class WorkerPool:
                 events.append((s, "eof", None))
         now = time.monotonic()
         for s in list(self.slots.values()):
-            if s.job is not None and now - s.started > self.timeout:
+            if s.job is not None and now - s.started > self._wall(s):
                 events.append((s, "timeout", now - s.started))
             elif not s.ready and now - s.spawned > self.startup_timeout:
                 events.append(
@@ -187,12 +198,15 @@ class WorkerPool:
                 )
         return events
 
+    def _wall(self, s: _Slot) -> float:
+        return (s.limit or limits.derive(None, self.settings.timeout)).wall
+
     def _next_wait(self) -> float:
         now = time.monotonic()
         waits = [1.0]
         for s in self.slots.values():
             if s.job is not None:
-                waits.append(s.started + self.timeout - now)
+                waits.append(s.started + self._wall(s) - now)
             elif not s.ready:
                 waits.append(s.spawned + self.startup_timeout - now)
         return max(0.0, min(waits)) + 0.005
@@ -220,10 +234,12 @@ class WorkerPool:
             # Everything else ends this worker.
             job, elapsed = s.job, time.monotonic() - s.started
             why = s.proc.why_eof() if kind == "eof" else str(payload)
+            over_cpu = kind == "eof" and s.proc.returncode == -signal.SIGXCPU
             self._kill(s)
-            if kind == "timeout":
+            if (kind == "timeout" or over_cpu) and s.ready:
                 if job is not None and on_outcome is not None:
-                    message = f"grading took longer than {self.timeout:g} s"
+                    limit = s.limit or limits.derive(None, self.settings.timeout)
+                    message = over_limit_text(limit, cpu=over_cpu, seconds=elapsed)
                     on_outcome(Outcome(job, "timeout", None, message, elapsed))
             elif not s.ready:
                 self._on_start_failure(s.fatal or why)
@@ -260,8 +276,15 @@ class WorkerPool:
     ) -> None:
         mtype = msg.get("type") if isinstance(msg, dict) else None
         if mtype == "ready" and not s.ready:
+            try:
+                s.limit = stated_limit(msg)
+            except ProtocolError as exc:
+                self._kill(s)
+                self._on_start_failure(str(exc))
+                return
             s.ready = True
             self.start_failures = 0
+            self.limit = self.limit or s.limit
             key = str(msg.get("cache_key", ""))
             if self.cache_key is None:
                 self.cache_key = key

@@ -35,6 +35,7 @@ from grader.batch.progress import Progress
 from grader.batch.similarity import Cluster, Fingerprint, find_clusters, fingerprint
 from grader.errors import GraderError
 from grader.fsutil import atomic_write
+from grader.limits import TimeLimit
 from grader.paths import TEMPLATES
 from grader.report import summary
 from grader.report.model import STATUSES, Report, Student, as_report
@@ -182,8 +183,9 @@ def run_batch(
 ) -> BatchResult:
     """Grade every submission under ``path`` (folder or zip) into ``out``. See the module doc.
 
-    ``settings.timeout``: seconds one submission may take before its worker is killed (the
-    CLI's default for a batch is ``grader.settings.BATCH_TIMEOUT``). ``jobs``: worker processes
+    ``settings.timeout``: CPU seconds one submission may use before its worker is stopped
+    (None, the CLI's default: derived from the reference's cost, as for `check`; see
+    grader.limits). ``jobs``: worker processes
     (default: the usable cores). ``overwrite``: replace the grades and comments a person already
     entered in ``worksheet`` (by default those rows are kept and listed). ``max_grade``: the
     Moodle assignment's maximum grade (grades.csv is out of it; default the rubric's 100).
@@ -275,6 +277,7 @@ class _Run:
         self.graded = self.cached = 0
         self.stale: Counter[str] = Counter()
         self.grader_key: str | None = None
+        self.limit: TimeLimit | None = None  # as the workers state it
 
     def _current(self, item: _Item) -> bool:
         """Keep the student's report when it is current, else note why it is re-graded."""
@@ -287,7 +290,7 @@ class _Run:
             grader_key=self.grader_key,
             source_sha256=item.pick.sha256,
             origin=item.origin,
-            timeout=self.settings.timeout,
+            timeout=self.limit.cpu if self.limit is not None else None,
         )
         if why is not None:
             self.stale[why] += 1
@@ -322,7 +325,7 @@ class _Run:
                 "skipped": [{"file": p, "why": w} for p, w in pick.skipped],
                 "source_sha256": pick.sha256,
                 "grader_cache_key": self.grader_key if pick.source is not None else None,
-                "timeout": self.settings.timeout,
+                "timeout": self.limit.cpu if self.limit is not None else None,
                 "seconds": None if seconds is None else round(seconds, 3),
                 "graded_at": _dt.datetime.now(_dt.timezone.utc).replace(microsecond=0).isoformat(),
             },
@@ -376,6 +379,7 @@ class _Run:
     def _grade_on(self, pool: WorkerPool, to_grade: list[_Item]) -> None:
         # 2. The first ready worker tells the Grader's cache key; then what is current is known.
         self.grader_key = pool.wait_cache_key()
+        self.limit = pool.limit
         pending: list[Job] = []
         by_id: dict[str, _Item] = {}
         for item in to_grade:
@@ -405,13 +409,10 @@ class _Run:
             else:
                 self._finish(item, report, html=o.job.html, seconds=o.seconds)
                 return
-        elif o.kind == "timeout":
-            status = "timeout"
-            message = (
-                f"grading was stopped after {self.settings.timeout:g} s: the shader takes too "
-                "long to render (an endless or very long loop?)"
-            )
-        elif o.kind == "crash":
+        elif o.kind in ("timeout", "crash"):
+            status = "timeout" if o.kind == "timeout" else status
             message = o.message
         rep = self.failures(submission=item.origin, status=status, message=message)
+        if status == "timeout":
+            rep = rep.replace(time_limit=self.limit)
         self._finish(item, rep, html=o.job.html, seconds=o.seconds)

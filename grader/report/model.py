@@ -16,6 +16,8 @@ from dataclasses import dataclass, field
 from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
 from typing import Any
 
+from grader.limits import TimeLimit
+
 SCHEMA_VERSION = 1
 #: SPEC §3's statuses; the last three are failures of the run, not grades.
 STATUSES = ("graded", "compile_error", "timeout", "invalid_input", "internal_error")
@@ -256,6 +258,7 @@ _KNOWN = frozenset(
         "renderer",
         "size",
         "timings",
+        "time_limit",
         "student",
         "batch",
     }
@@ -284,6 +287,8 @@ class Report:
     renderer: dict[str, Any] | None = None
     size: int | None = None
     timings: dict[str, float] = field(default_factory=dict)
+    #: how long grading it could take (a timeout report: the limit it ran past)
+    time_limit: TimeLimit | None = None
     student: Student | None = None
     batch: dict[str, Any] | None = None  # the batch's bookkeeping (cache keys, which file)
     extra: dict[str, Any] = field(default_factory=dict)
@@ -395,6 +400,8 @@ class Report:
             d["size"] = self.size
         if self.timings:
             d["timings"] = dict(self.timings)
+        if self.time_limit is not None:
+            d["time_limit"] = self.time_limit.to_json()
         if self.student is not None:
             d["student"] = self.student.to_json()
         if self.batch is not None:
@@ -421,6 +428,14 @@ class Report:
         pm = data.get("pass_mark")
         size = data.get("size")
         timings = data.get("timings")
+        try:
+            limit = (
+                TimeLimit.from_json(data["time_limit"])
+                if data.get("time_limit") is not None
+                else None
+            )
+        except ValueError as exc:
+            raise ReportError(f"'time_limit': {exc}") from None
         return cls(
             exercise=_text(data.get("exercise"), "exercise", None),
             submission=_text(data.get("submission"), "submission", None),
@@ -448,6 +463,7 @@ class Report:
                 for k, v in (timings.items() if isinstance(timings, Mapping) else ())
                 if isinstance(v, int | float) and not isinstance(v, bool)
             },
+            time_limit=limit,
             student=Student(
                 name=str(student.get("name") or ""),
                 participant=str(student["participant"]) if student.get("participant") else None,

@@ -96,4 +96,6 @@ def render_text(
         )
         + ("" if r.passed else tail)
     )
+    if r.time_limit is not None:
+        lines.append(_paint(f"Time limit: {r.time_limit.describe()}.", "dim", color))
     return "\n".join(lines) + "\n"

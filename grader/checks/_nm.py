@@ -121,6 +121,12 @@ def highlight_pixels(ev: Evidence, pose: Pose, cov: np.ndarray, threshold: float
 # base_lighting's and specular's business, read from the fitted coefficients.
 
 BASES = ("A", "D", "S", "L")
+#: Knots of hinge terms albedo * max(t - n.l, 0) of the reference's Lambert factor: with A and
+#: D they span albedo * g(n.l) for any piecewise-linear g with these knots, so a diffuse law
+#: of the student's own that is still a function of the right normal's n.l (a floor
+#: max(n.l, 0.15) standing in for the ambient, a softened terminator) is not a wrong normal.
+HINGE_KNOTS = (0.05, 0.1, 0.2, 0.3, 0.5, 0.7)
+HINGES = tuple(f"H{t:g}" for t in HINGE_KNOTS)
 
 
 def bases(ev: Evidence, ref_name: str, variant: str, pose: Pose) -> dict[str, np.ndarray]:
@@ -139,7 +145,11 @@ def bases(ev: Evidence, ref_name: str, variant: str, pose: Pose) -> dict[str, np
         s = px(ref.at("specular2" if variant == "specular2" else "specular", pose))
         alb = np.maximum(albedo(ev, pose)[cov], 1e-3)
         lam = d / alb * float(np.mean(alb))  # the bumped Lambert factor, texture divided out
-        return {"A": a, "D": d, "S": s, "L": lam}
+        nl = shading(ev, ref, pose)[cov][:, None]
+        hinges = {
+            h: alb * np.maximum(t - nl, 0.0) for h, t in zip(HINGES, HINGE_KNOTS, strict=True)
+        }
+        return {"A": a, "D": d, "S": s, "L": lam, **hinges}
 
     return dict(ev.once(("bases", ref_name, variant == "specular2", pose.name), make))
 

@@ -1,8 +1,10 @@
 """normal_map: the diffuse shading uses the decoded normal map in the correct frame.
 
 The student's render without specular (kSpecular = 0) is fitted, per colour channel, as a
-weighted sum of the reference's terms (see _nm.fit): whatever weights the student wrote, a
-light colour of their own or a specular term left in, the fit absorbs; what it leaves over is
+weighted sum of the reference's terms (see _nm.fit) and of functions of the reference's
+Lambert factor (_nm.HINGES): whatever weights the student wrote, a light colour of their own,
+a specular term left in or a diffuse law of their own that still follows the right normal
+(a floor max(n.l, 0.15) for the ambient), the fit absorbs; what it leaves over is
 shading the reference's normals cannot explain. That residual is relative to the template's
 (which uses the interpolated normal): 0 is the reference, 1 is no normal mapping at all.
 """
@@ -30,6 +32,9 @@ HINT_HLSL = (
 )
 
 
+#: The reference's terms, and functions of its Lambert factor (see _nm.HINGES): the shading
+#: must follow the right normal, not the template's diffuse law.
+USE = _nm.BASES + _nm.HINGES
 #: The residual is judged at the scale of the relief (a brick's bevel spans several pixels),
 #: not of single texels: how a texel is filtered (nearest, linear, mip level, texelFetch) is
 #: not the student's mistake, a wrong frame or decode is, and it is smooth over many pixels.
@@ -58,7 +63,7 @@ def _residual(ev: Evidence, renders: RenderSet, pose: Pose, model: str) -> np.nd
     """Per covered pixel: the absolute colour the fit to ``model`` leaves over, at the
     relief's scale; NaN where a highlight is (left out) or among the largest (1 - KEEP)."""
     cov = ev.covered(pose)
-    _, obs, fitted = _nm.fit(ev, renders, "diffuse", pose, model)
+    _, obs, fitted = _nm.fit(ev, renders, "diffuse", pose, model, USE)
     out = np.full(len(obs), np.nan, np.float32)
     if not len(obs):
         return out

@@ -2,8 +2,10 @@
 
 For each light, the highlight's centroid on the cube's surface (world space, weighted by the
 specular-only render) is found at every camera; the motion between every pair of cameras is
-compared with the reference's. A constant view vector (the lab's footnote defect) gives a
-highlight that stays put: error 1.
+compared with the reference's. The student's highlight is first given the reference's
+sharpness (a shininess of their own moves its centre differently, a wrong view vector moves
+it wrongly whatever its sharpness). A constant view vector (the lab's footnote defect) gives
+a highlight that stays put: error 1.
 """
 
 from __future__ import annotations
@@ -29,6 +31,33 @@ HINT = (
 MISSING = 0.1
 
 
+#: Pixels whose highlight is below this share of its brightest do not shape the lobe's fit.
+LOBE_FLOOR = 0.02
+
+
+def _as_reference_lobe(student: np.ndarray, ref: np.ndarray, lit: np.ndarray) -> np.ndarray:
+    """The student's highlight raised to the power that gives it the reference's sharpness: a
+    shininess of their own (pow(x, 16) where the reference has 64) is a power of the
+    reference's lobe, pow(x, 64) = pow(x, 16)^4, so its centre is where the reference's would
+    be. The power is the slope of log student against log reference where both shine; a
+    highlight in the wrong place stays in the wrong place under any power."""
+    both = (
+        lit
+        & (student > LOBE_FLOOR * student.max(initial=0.0))
+        & (ref > LOBE_FLOOR * ref.max(initial=0.0))
+    )
+    if both.sum() < 8:
+        return student
+    x, y = np.log(ref[both]), np.log(student[both])
+    vx = float(np.var(x))
+    if vx < 1e-6:
+        return student
+    slope = float(np.mean((x - x.mean()) * (y - y.mean()))) / vx
+    if not 0.1 <= slope <= 10.0:
+        return student
+    return np.asarray(np.power(student, 1.0 / slope), np.float32)
+
+
 def _centroid(
     ev: Evidence, renders: RenderSet, pose: Pose, models: tuple[str, ...] = ()
 ) -> np.ndarray | None:
@@ -45,12 +74,15 @@ def _centroid(
         coef, obs, _ = fits[name]
         b = _nm.bases(ev, name, "specular", pose)
         spec_px = obs - coef[:, 0][None, :] * b["A"] - coef[:, 1][None, :] * b["D"]
-        own = float(np.clip(b["S"] @ metrics.LUMA, 0.0, None)[lit[cov]].sum())
+        ref_lum = np.clip(b["S"] @ metrics.LUMA, 0.0, None)
+        own = float(ref_lum[lit[cov]].sum())
     spec = np.zeros(cov.shape, np.float32)
     spec[cov] = np.clip(spec_px @ metrics.LUMA, 0.0, None)
     weights = np.where(lit, spec, 0.0)
-    if own is not None and float(weights.sum()) < MISSING * own:
-        return None  # what is left is the fit's noise, not a highlight to follow
+    if own is not None:
+        if float(weights.sum()) < MISSING * own:
+            return None  # what is left is the fit's noise, not a highlight to follow
+        weights[cov] = _as_reference_lobe(weights[cov], ref_lum, lit[cov])
     return metrics.weighted_centroid(ev.gbuffer[pose.name][..., :3], weights)
 
 

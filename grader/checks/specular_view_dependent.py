@@ -139,8 +139,9 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             {"missing": missing},
             needs=("specular",),
         )
-    if min(v for v, _ in results.values()) > params["pass"] and ev.readings:
-        # an un-normalised normal or texelFetch moves the highlight's centre a little
+    if min(v for v, _ in results.values()) > 0.5 * params["pass"] and ev.readings:
+        # an un-normalised normal or texelFetch moves the highlight's centre a little (and
+        # unless clearly the reference's, it may be one of them: as in normal_map)
         results, _ = _motion(ev, groups, (*ev.refs, *ev.readings))
     best = min(results, key=lambda n: results[n][0])
     value, motion = results[best]

@@ -482,8 +482,9 @@ def _one_shot(setup: dict[str, Any], request: dict[str, Any], wall: float | None
                     except ProtocolError as exc:
                         raise ChildFailed(str(exc)) from None
                     started = time.monotonic()
-                    backstop = wall if wall is not None else limit.wall if limit else None
-                    deadline = started + (backstop if backstop is not None else STARTUP_TIMEOUT)
+                    if wall is None:
+                        wall = limit.wall if limit is not None else STARTUP_TIMEOUT
+                    deadline = started + wall
                     continue
                 if mtype == "result":
                     return msg.get("value")

@@ -198,8 +198,12 @@ class WorkerPool:
                 )
         return events
 
+    def _limit(self, s: _Slot) -> TimeLimit:
+        """The worker's stated limit (one that states none: --timeout, else the floor)."""
+        return s.limit or limits.derive(None, self.settings.timeout)
+
     def _wall(self, s: _Slot) -> float:
-        return (s.limit or limits.derive(None, self.settings.timeout)).wall
+        return self._limit(s).wall
 
     def _next_wait(self) -> float:
         now = time.monotonic()
@@ -238,8 +242,7 @@ class WorkerPool:
             self._kill(s)
             if (kind == "timeout" or over_cpu) and s.ready:
                 if job is not None and on_outcome is not None:
-                    limit = s.limit or limits.derive(None, self.settings.timeout)
-                    message = over_limit_text(limit, cpu=over_cpu, seconds=elapsed)
+                    message = over_limit_text(self._limit(s), cpu=over_cpu, seconds=elapsed)
                     on_outcome(Outcome(job, "timeout", None, message, elapsed))
             elif not s.ready:
                 self._on_start_failure(s.fatal or why)

@@ -409,8 +409,9 @@ class _Run:
             else:
                 self._finish(item, report, html=o.job.html, seconds=o.seconds)
                 return
-        elif o.kind in ("timeout", "crash"):
-            status = "timeout" if o.kind == "timeout" else status
+        elif o.kind == "timeout":
+            status, message = "timeout", o.message
+        elif o.kind == "crash":
             message = o.message
         rep = self.failures(submission=item.origin, status=status, message=message)
         if status == "timeout":

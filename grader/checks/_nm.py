@@ -145,13 +145,22 @@ def bases(ev: Evidence, ref_name: str, variant: str, pose: Pose) -> dict[str, np
         s = px(ref.at("specular2" if variant == "specular2" else "specular", pose))
         alb = np.maximum(albedo(ev, pose)[cov], 1e-3)
         lam = d / alb * float(np.mean(alb))  # the bumped Lambert factor, texture divided out
-        nl = shading(ev, ref, pose)[cov][:, None]
-        hinges = {
-            h: alb * np.maximum(t - nl, 0.0) for h, t in zip(HINGES, HINGE_KNOTS, strict=True)
-        }
-        return {"A": a, "D": d, "S": s, "L": lam, **hinges}
+        return {"A": a, "D": d, "S": s, "L": lam}
 
     return dict(ev.once(("bases", ref_name, variant == "specular2", pose.name), make))
+
+
+def hinges(ev: Evidence, ref_name: str, pose: Pose) -> dict[str, np.ndarray]:
+    """The HINGES terms of a reference at a pose, (covered pixels, 3) arrays like bases'
+    (they do not depend on the variant: the Lambert factor is the diffuse render's)."""
+
+    def make() -> dict[str, np.ndarray]:
+        cov = ev.covered(pose)
+        alb = np.maximum(albedo(ev, pose)[cov], 1e-3)
+        nl = shading(ev, ev.reference(ref_name), pose)[cov][:, None]
+        return {h: alb * np.maximum(t - nl, 0.0) for h, t in zip(HINGES, HINGE_KNOTS, strict=True)}
+
+    return dict(ev.once(("hinges", ref_name, pose.name), make))
 
 
 def _design(
@@ -163,6 +172,8 @@ def _design(
 
     def make() -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         b = bases(ev, ref_name, variant, pose)
+        if set(use) & set(HINGES):
+            b |= hinges(ev, ref_name, pose)
         x = np.stack([b[k].T for k in use], axis=-1).astype(np.float64)  # (3, n, k)
         sel = lit_mask(ev, pose)[ev.covered(pose)] if lit_only else np.ones(x.shape[1], bool)
         xs = np.ascontiguousarray(x[:, sel]) if lit_only else x

@@ -11,10 +11,7 @@ RUN apt-get update \
 WORKDIR /opt/shader-grader
 COPY pyproject.toml README.md ./
 COPY grader ./grader
-COPY scenes ./scenes
-COPY reference_shaders ./reference_shaders
-COPY student_templates ./student_templates
-RUN pip install --no-cache-dir -e . \
+RUN pip install --no-cache-dir . \
  && shader-grader --version
 
 ENV MESA_SHADER_CACHE_DIR=/tmp/mesa-cache

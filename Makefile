@@ -38,8 +38,8 @@ $(STAMP): pyproject.toml
 
 demo: setup
 	@echo "== pictures of the reference solutions (demo-out/pictures)"
-	$(BIN)/shader-grader render reference_shaders/normal_mapping_blinn.frag --exercise normal-mapping --out demo-out/pictures/normal-mapping
-	$(BIN)/shader-grader render reference_shaders/shadow_mapping.frag --exercise shadow-mapping --out demo-out/pictures/shadow-mapping
+	$(BIN)/shader-grader render grader/data/reference_shaders/normal_mapping_blinn.frag --exercise normal-mapping --out demo-out/pictures/normal-mapping
+	$(BIN)/shader-grader render grader/data/reference_shaders/shadow_mapping.frag --exercise shadow-mapping --out demo-out/pictures/shadow-mapping
 	@echo "== a student's check: a shader with a typical mistake (exit status 1: not passed)"
 	$(BIN)/shader-grader check examples/normal-mapping/no_tbn.frag --html demo-out/no_tbn.html || echo "(exit status $$?: not passed, as expected)"
 	@echo "== a TA's batch: a Moodle download of seven students (demo-out/batch)"

@@ -18,9 +18,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 FILES = [
-    "reference_shaders/normal_mapping_blinn.frag",
+    "grader/data/reference_shaders/normal_mapping_blinn.frag",
     "tests/corpus/normal-mapping/fail_no_tbn.frag",
-    "reference_shaders/shadow_mapping.frag",
+    "grader/data/reference_shaders/shadow_mapping.frag",
     "tests/corpus/shadow-mapping/fail_v_flipped_d3d.frag",
 ]
 

@@ -141,9 +141,10 @@ def sources(exercise: str) -> list[tuple[str, bytes]]:
     found += [(p.name, p.read_bytes()) for p in sorted(corpus.glob("*.frag"))]
     stem = exercise.replace("-", "_")
     found += [
-        (p.name, p.read_bytes()) for p in sorted((ROOT / "reference_shaders").glob(f"{stem}*.frag"))
+        (p.name, p.read_bytes())
+        for p in sorted((ROOT / "grader" / "data" / "reference_shaders").glob(f"{stem}*.frag"))
     ]
-    template = ROOT / "student_templates" / f"{stem}.frag"
+    template = ROOT / "grader" / "data" / "student_templates" / f"{stem}.frag"
     if template.is_file():
         found.append((template.name, template.read_bytes()))
     if not found:

@@ -120,6 +120,35 @@ def _render_in_child(
     return dict(answer)
 
 
+TEMPLATE_LANGUAGES = {"glsl": ".frag", "hlsl": ".fx"}
+
+
+def template(
+    *, exercise: str, out: Path | None = None, language: str = "glsl", force: bool = False
+) -> Path:
+    """Write the exercise's template (the file a student starts from) and return its path:
+    an installed grader has no checkout to copy it from. ``out``: a file or a folder (default:
+    the current folder, under the template's own name). An existing file is kept unless
+    ``force``."""
+    if exercise not in paths.EXERCISES:
+        raise UsageError(
+            f"unknown exercise {exercise!r}; choose one of: {', '.join(paths.EXERCISES)}"
+        )
+    if language not in TEMPLATE_LANGUAGES:
+        raise UsageError(f"unknown language {language!r}; choose glsl or hlsl")
+    source = paths.TEMPLATES / f"{exercise.replace('-', '_')}{TEMPLATE_LANGUAGES[language]}"
+    target = out if out is not None else Path(source.name)
+    if target.is_dir():
+        target = target / source.name
+    if target.exists() and not force:
+        raise UsageError(f"{target} exists; pass --force to overwrite it")
+    try:
+        target.write_bytes(source.read_bytes())
+    except OSError as exc:
+        raise UsageError(f"cannot write {target}: {exc.strerror}") from None
+    return target
+
+
 class StudentFileError(GraderError):
     """The student's file cannot be rendered (compile error, too heavy): exit status 1."""
 

@@ -141,7 +141,7 @@ def cold_check(exercise: str, repeat: int) -> tuple[float, int, str | None]:
     times = []
     for _ in range(repeat + 1):
         start = time.perf_counter()
-        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=paths.ROOT, check=False)
+        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=paths.CHECKOUT, check=False)
         times.append(time.perf_counter() - start)
         if proc.returncode != 0:
             tail = (proc.stderr.strip() or proc.stdout.strip()).splitlines()[-1:] or ["no output"]
@@ -158,7 +158,7 @@ def bench(*, exercise: str, n: int = 40, repeat: int = 7, jobs: int | None = Non
 
     cases = [
         c
-        for c in load_corpus(paths.ROOT / "tests" / "corpus" / exercise, exercise)
+        for c in load_corpus(paths.corpus_dir() / exercise, exercise)
         if c.status == "graded" and c.file.suffix == ".frag"
     ]
     good = next(c for c in cases if c.expect_pass)

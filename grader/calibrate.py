@@ -110,7 +110,7 @@ def calibrate(
     """Grade the corpus per setting. Left out: timeouts (they cost seconds and test no
     threshold) and cases with a ``known:`` disagreement (tracked by the corpus test; their
     verdict is wrong at every setting, so they would only hide what a setting changes)."""
-    folders = corpus or (paths.ROOT / "tests" / "corpus",)
+    folders = corpus or (paths.corpus_dir(),)
     results = []
     for ex in exercises:
         cases = [

@@ -118,6 +118,28 @@ def _grading_options(*, what: str) -> Any:
     return add
 
 
+@main.command()
+@click.argument("exercise", type=EXERCISE)
+@click.option(
+    "--out",
+    type=click.Path(path_type=Path),
+    help="File or folder to write to (default: the template's own name, here).",
+)
+@click.option(
+    "--language",
+    type=click.Choice(sorted(api.TEMPLATE_LANGUAGES)),
+    default=api.defaults(api.template)["language"],
+    show_default=True,
+    help="GLSL fragment shader or HLSL effect file.",
+)
+@click.option("--force", is_flag=True, help="Overwrite an existing file.")
+def template(exercise: str, out: Path | None, language: str, force: bool) -> None:
+    """Write EXERCISE's template: the shader to start the exercise from."""
+    path = api.template(exercise=exercise, out=out, language=language, force=force)
+    click.echo(f"wrote {path} (the {exercise} template): edit it, then check it with")
+    click.echo(f"  shader-grader check {path}")
+
+
 _RENDER = api.defaults(api.render)
 
 

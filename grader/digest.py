@@ -37,7 +37,8 @@ def files_digest(files: Iterable[Path], *, root: Path) -> str:
 @cache
 def source_digest() -> str:
     """The grader package's own code and templates."""
-    return files_digest(_files(PACKAGE, SOURCE_PATTERNS), root=PACKAGE)[:20]
+    code = [f for f in _files(PACKAGE, SOURCE_PATTERNS) if not f.is_relative_to(PACKAGE / "data")]
+    return files_digest(code, root=PACKAGE)[:20]
 
 
 @cache
@@ -47,7 +48,7 @@ def data_digest(exercise: str) -> str:
     files = _files(paths.SCENES / exercise, ("*",))
     files += sorted(paths.REFERENCES.glob(f"{stem}*"))
     files += sorted(paths.TEMPLATES.glob(f"{stem}*"))
-    return files_digest(files, root=paths.ROOT)[:20]
+    return files_digest(files, root=paths.DATA)[:20]
 
 
 def grading_key(*parts: str) -> str:

@@ -1,6 +1,6 @@
 """Write the normal-mapping cube's textures, or check that the committed ones are current.
 
-    python scripts/make_assets.py            # (re)write scenes/normal-mapping/assets/
+    python scripts/make_assets.py            # (re)write grader/data/scenes/normal-mapping/assets/
     python scripts/make_assets.py --check    # exit 1 if the committed files differ
 
 All three textures come from one height field (grader.assets), so the normal map is exactly
@@ -22,7 +22,7 @@ if str(ROOT) not in sys.path:
 
 from grader import assets  # noqa: E402
 
-ASSET_DIR = ROOT / "scenes" / "normal-mapping" / "assets"
+ASSET_DIR = ROOT / "grader" / "data" / "scenes" / "normal-mapping" / "assets"
 SEED = 7
 
 README = f"""\

@@ -18,7 +18,7 @@ from PIL import Image
 from grader import assets
 
 ROOT = Path(__file__).resolve().parent.parent
-ASSET_DIR = ROOT / "scenes" / "normal-mapping" / "assets"
+ASSET_DIR = ROOT / "grader" / "data" / "scenes" / "normal-mapping" / "assets"
 SCRIPT = ROOT / "scripts" / "make_assets.py"
 PNGS = ("diffuse.png", "normal.png", "height.png")
 

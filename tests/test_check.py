@@ -15,8 +15,8 @@ from grader import api, pictures
 from grader.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parent.parent
-TEMPLATE = ROOT / "student_templates"
-REFS = ROOT / "reference_shaders"
+TEMPLATE = ROOT / "grader" / "data" / "student_templates"
+REFS = ROOT / "grader" / "data" / "reference_shaders"
 GOOD_SM = (REFS / "shadow_mapping.frag").read_text()
 
 
@@ -98,7 +98,7 @@ def test_ambiguous_exercise_is_a_usage_error(tmp_path: Path) -> None:
 
 
 def test_broken_rubric_is_a_usage_error_naming_file_and_key(tmp_path: Path) -> None:
-    rubric = (ROOT / "scenes" / "shadow-mapping" / "rubric.yaml").read_text()
+    rubric = (ROOT / "grader" / "data" / "scenes" / "shadow-mapping" / "rubric.yaml").read_text()
     f = write(tmp_path, "r.yaml", rubric.replace("weight: 25", "wieght: 25"))
     out = cli("check", str(REFS / "shadow_mapping.frag"), "--rubric", str(f))
     assert out.returncode == 2, out.stdout
@@ -271,7 +271,7 @@ def test_our_broken_scene_data_exits_2(tmp_path: Path) -> None:
 
     data = tmp_path / "data"
     for d in ("scenes", "reference_shaders", "student_templates"):
-        shutil.copytree(ROOT / d, data / d)
+        shutil.copytree(ROOT / "grader" / "data" / d, data / d)
     (data / "scenes" / "shadow-mapping" / "analysis.frag").write_text(
         "#version 330 core\ngarbage\n"
     )

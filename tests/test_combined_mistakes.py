@@ -16,7 +16,7 @@ from grader.engine import Grader
 from grader.mistakes import MARK, combine, load_mistakes, pairs
 from grader.settings import Settings
 
-REFS = Path(__file__).resolve().parent.parent / "reference_shaders"
+REFS = Path(__file__).resolve().parent.parent / "grader" / "data" / "reference_shaders"
 
 
 def _edits(file: str, *subs: tuple[str, str]) -> str:

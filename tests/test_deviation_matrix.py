@@ -25,7 +25,7 @@ from grader.paths import EXERCISES
 from grader.settings import Settings
 
 ROOT = Path(__file__).resolve().parent.parent
-REFS = ROOT / "reference_shaders"
+REFS = ROOT / "grader" / "data" / "reference_shaders"
 
 
 @dataclass(frozen=True)

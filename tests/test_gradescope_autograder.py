@@ -30,7 +30,7 @@ def _run(tmp_path: Path, files: dict[str, bytes], exercise: str | None = None) -
 
 
 def test_run_autograder_grades_the_uploaded_shader(tmp_path: Path) -> None:
-    data = (ROOT / "scenes/normal-mapping/mistakes/specular-missing.frag").read_bytes()
+    data = (ROOT / "grader/data/scenes/normal-mapping/mistakes/specular-missing.frag").read_bytes()
     out = _run(tmp_path, {"notes.txt": b"hello", "normal_mapping.frag": data}, "normal-mapping")
     assert out["max_score"] == 100 and 0 < out["score"] < 80, out["score"]
     names = [t["name"] for t in out["tests"]]

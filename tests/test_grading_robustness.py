@@ -34,7 +34,7 @@ def _string_literals(path: Path) -> list[str]:
 
 
 ROOT = Path(__file__).resolve().parent.parent
-REFS = ROOT / "reference_shaders"
+REFS = ROOT / "grader" / "data" / "reference_shaders"
 
 
 @pytest.fixture(scope="module")

@@ -28,11 +28,11 @@ MISSING = hlsl.missing_tools()
 needs_tools = pytest.mark.skipif(MISSING is not None, reason=MISSING or "")
 
 FILES = [
-    ("student_templates/normal_mapping.fx", "normal-mapping"),
-    ("student_templates/shadow_mapping.fx", "shadow-mapping"),
-    ("reference_shaders/normal_mapping_blinn.fx", "normal-mapping"),
-    ("reference_shaders/normal_mapping_phong.hlsl", "normal-mapping"),
-    ("reference_shaders/shadow_mapping.fx", "shadow-mapping"),
+    ("grader/data/student_templates/normal_mapping.fx", "normal-mapping"),
+    ("grader/data/student_templates/shadow_mapping.fx", "shadow-mapping"),
+    ("grader/data/reference_shaders/normal_mapping_blinn.fx", "normal-mapping"),
+    ("grader/data/reference_shaders/normal_mapping_phong.hlsl", "normal-mapping"),
+    ("grader/data/reference_shaders/shadow_mapping.fx", "shadow-mapping"),
 ]
 
 # SPEC §2's interface and SPEC §6's semantics, written out here rather than taken from

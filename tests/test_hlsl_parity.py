@@ -37,18 +37,18 @@ MAX_SCORE_DIFF = 1.0
 PAIRS = [
     (
         "normal-mapping",
-        "reference_shaders/normal_mapping_blinn.frag",
-        "reference_shaders/normal_mapping_blinn.fx",
+        "grader/data/reference_shaders/normal_mapping_blinn.frag",
+        "grader/data/reference_shaders/normal_mapping_blinn.fx",
     ),
     (
         "normal-mapping",
-        "reference_shaders/normal_mapping_phong.frag",
-        "reference_shaders/normal_mapping_phong.hlsl",
+        "grader/data/reference_shaders/normal_mapping_phong.frag",
+        "grader/data/reference_shaders/normal_mapping_phong.hlsl",
     ),
     (
         "normal-mapping",
-        "student_templates/normal_mapping.frag",
-        "student_templates/normal_mapping.fx",
+        "grader/data/student_templates/normal_mapping.frag",
+        "grader/data/student_templates/normal_mapping.fx",
     ),
     (
         "normal-mapping",
@@ -67,13 +67,13 @@ PAIRS = [
     ),
     (
         "shadow-mapping",
-        "reference_shaders/shadow_mapping.frag",
-        "reference_shaders/shadow_mapping.fx",
+        "grader/data/reference_shaders/shadow_mapping.frag",
+        "grader/data/reference_shaders/shadow_mapping.fx",
     ),
     (
         "shadow-mapping",
-        "student_templates/shadow_mapping.frag",
-        "student_templates/shadow_mapping.fx",
+        "grader/data/student_templates/shadow_mapping.frag",
+        "grader/data/student_templates/shadow_mapping.fx",
     ),
     # the v flip is the mistake in both languages: -y in GLSL, +y in HLSL
     (
@@ -194,14 +194,14 @@ def _cli_check(path: Path, exercise: str) -> tuple[int, dict[str, Any]]:
     [
         (
             "shadow-mapping",
-            "reference_shaders/shadow_mapping.frag",
-            "reference_shaders/shadow_mapping.fx",
+            "grader/data/reference_shaders/shadow_mapping.frag",
+            "grader/data/reference_shaders/shadow_mapping.fx",
         ),
         ("shadow-mapping", str(V_FLIP_GLSL), str(V_FLIP_HLSL)),
         (
             "normal-mapping",
-            "reference_shaders/normal_mapping_phong.frag",
-            "reference_shaders/normal_mapping_phong.hlsl",
+            "grader/data/reference_shaders/normal_mapping_phong.frag",
+            "grader/data/reference_shaders/normal_mapping_phong.hlsl",
         ),
     ],
     ids=["shadow-reference", "shadow-v-flip", "normal-phong-reference"],
@@ -217,7 +217,7 @@ def test_check_command_same_for_hlsl(exercise: str, glsl_file: str, hlsl_file: s
 @pytest.mark.parametrize(
     ("exercise", "path"),
     [
-        ("normal-mapping", "reference_shaders/normal_mapping_blinn.fx"),
+        ("normal-mapping", "grader/data/reference_shaders/normal_mapping_blinn.fx"),
         ("normal-mapping", "tests/corpus/normal-mapping/fail_hlsl_no_decode.fx"),
         ("shadow-mapping", str(V_FLIP_HLSL)),
     ],

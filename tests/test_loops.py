@@ -58,7 +58,7 @@ def test_the_limit_is_what_llvmpipe_does(gl_ctx: Any) -> None:
 
 
 def test_a_kernel_past_the_limit_is_reported_as_the_renderer_s() -> None:
-    src = (ROOT / "reference_shaders" / "shadow_mapping.frag").read_text()
+    src = (ROOT / "grader" / "data" / "reference_shaders" / "shadow_mapping.frag").read_text()
     # a kernel of weights summed in a loop (arithmetic only, so that the test stays fast)
     big = src.replace(
         "    bool lit = ",

@@ -43,7 +43,7 @@ def program(r: Renderer, rel: str) -> Any:
 @pytest.mark.parametrize("exercise,name", [(ex, n) for ex, ns in REFS.items() for n in ns])
 def test_references_render_finite_on_every_pose(renderers: Any, exercise: str, name: str) -> None:
     r = renderers[exercise]
-    prog = program(r, f"reference_shaders/{name}")
+    prog = program(r, f"grader/data/reference_shaders/{name}")
     for pose in r.scene.poses:
         img = r.render(prog, pose)
         bad = int((~np.isfinite(img)).sum())
@@ -56,8 +56,8 @@ def test_references_render_finite_on_every_pose(renderers: Any, exercise: str, n
 
 def test_normal_map_adds_bump_detail_and_a_moving_highlight(renderers: Any) -> None:
     r = renderers["normal-mapping"]
-    ref = program(r, "reference_shaders/normal_mapping_blinn.frag")
-    tpl = program(r, "student_templates/normal_mapping.frag")
+    ref = program(r, "grader/data/reference_shaders/normal_mapping_blinn.frag")
+    tpl = program(r, "grader/data/student_templates/normal_mapping.frag")
     centroids = {}
     bumps: list[float] = []
     for pose in r.scene.select("canonical"):
@@ -97,8 +97,8 @@ def test_normal_map_adds_bump_detail_and_a_moving_highlight(renderers: Any) -> N
 
 def test_shadows_are_ambient_only_and_visible(renderers: Any) -> None:
     r = renderers["shadow-mapping"]
-    ref = program(r, "reference_shaders/shadow_mapping.frag")
-    tpl = program(r, "student_templates/shadow_mapping.frag")
+    ref = program(r, "grader/data/reference_shaders/shadow_mapping.frag")
+    tpl = program(r, "grader/data/student_templates/shadow_mapping.frag")
     for pose in r.scene.select("canonical"):
         a, b = r.render(ref, pose), r.render(tpl, pose)
         ambient = r.render(tpl, pose, overrides={"kDiffuse": 0.0})
@@ -114,7 +114,7 @@ def test_shadows_are_ambient_only_and_visible(renderers: Any) -> None:
 @pytest.mark.parametrize("exercise", list(REFS))
 def test_same_bytes_twice_in_one_process(renderers: Any, exercise: str) -> None:
     r = renderers[exercise]
-    prog = program(r, f"reference_shaders/{REFS[exercise][0]}")
+    prog = program(r, f"grader/data/reference_shaders/{REFS[exercise][0]}")
     for pose in r.scene.poses:
         a, b = r.render(prog, pose), r.render(prog, pose)
         assert a.tobytes() == b.tobytes(), f"{pose.name}: {int((a != b).sum())} values differ"
@@ -123,7 +123,7 @@ def test_same_bytes_twice_in_one_process(renderers: Any, exercise: str) -> None:
 
 def test_same_bytes_across_processes(renderers: Any, tmp_path: Path) -> None:
     exercise = "shadow-mapping"
-    src = ROOT / "reference_shaders" / REFS[exercise][0]
+    src = ROOT / "grader" / "data" / "reference_shaders" / REFS[exercise][0]
     cmd = [
         sys.executable,
         "-m",
@@ -139,7 +139,7 @@ def test_same_bytes_across_processes(renderers: Any, tmp_path: Path) -> None:
     ]
     subprocess.run(cmd, check=True, capture_output=True, timeout=120)
     r = renderers[exercise]
-    prog = program(r, f"reference_shaders/{REFS[exercise][0]}")
+    prog = program(r, f"grader/data/reference_shaders/{REFS[exercise][0]}")
     for pose in r.scene.select("canonical"):
         here = images.to_png_bytes(r.render(prog, pose))
         there = (tmp_path / f"{src.stem}_{pose.name}.png").read_bytes()
@@ -161,7 +161,7 @@ def test_golden_images(gl_ctx: Any, exercise: str, name: str, update_goldens: bo
 
     r = Renderer(gl_ctx, load_scene(exercise), size=GOLDEN_SIZE)
     try:
-        prog = program(r, f"reference_shaders/{name}")
+        prog = program(r, f"grader/data/reference_shaders/{name}")
         pose = r.scene.select("canonical")[0]
         img = images.to_png_bytes(r.render(prog, pose))
     finally:
@@ -196,7 +196,7 @@ def test_each_scene_builds_only_what_it_needs(renderers: Any) -> None:
 def edited_scene(tmp_path: Path, old: str, new: str, exercise: str = "shadow-mapping") -> Path:
     """A copy of a scene folder with one edit to its scene.yaml; returns the scenes root."""
     root = tmp_path / "scenes"
-    shutil.copytree(ROOT / "scenes" / exercise, root / exercise)
+    shutil.copytree(ROOT / "grader" / "data" / "scenes" / exercise, root / exercise)
     f = root / exercise / "scene.yaml"
     text = f.read_text()
     assert old in text
@@ -241,7 +241,7 @@ def test_references_are_artifact_free_on_stress_poses(exercise: str, name: str) 
 
     g = Grader(Settings(exercise=exercise))
     try:
-        source = (ROOT / "reference_shaders" / name).read_bytes()
+        source = (ROOT / "grader" / "data" / "reference_shaders" / name).read_bytes()
         report = g.grade(source=source, submission=name).report.to_json()
     finally:
         g.close()
@@ -253,7 +253,7 @@ def test_references_are_artifact_free_on_stress_poses(exercise: str, name: str) 
         assert max(per_pose.values()) == 0.0, f"darkened lit points per pose: {per_pose}"
     r = Renderer(g.ctx, load_scene(exercise), size=SIZE)
     try:
-        prog = program(r, f"reference_shaders/{name}")
+        prog = program(r, f"grader/data/reference_shaders/{name}")
         for pose in r.scene.select("stress"):
             img = r.render(prog, pose)[..., :3]
             assert float(img.min()) >= 0.0 and float(img.max()) <= 2.0, (

@@ -200,7 +200,13 @@ def test_every_visible_face_is_shown_lit_and_with_a_highlight(gl_ctx: Any, face:
     axis, sign = SEEN_FACES[face]
     scene = load_scene("normal-mapping")
     r = Renderer(gl_ctx, scene, size=SIZE)
-    ref = Path(__file__).resolve().parent.parent / "reference_shaders" / "normal_mapping_blinn.frag"
+    ref = (
+        Path(__file__).resolve().parent.parent
+        / "grader"
+        / "data"
+        / "reference_shaders"
+        / "normal_mapping_blinn.frag"
+    )
     prog = r.own_program(ref)
     lit, shine = {}, {}
     try:

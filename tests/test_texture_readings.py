@@ -23,7 +23,7 @@ from grader.scene import load_scene
 from grader.shaders import strip_comments
 
 ROOT = Path(__file__).resolve().parent.parent
-BLINN = ROOT / "reference_shaders" / "normal_mapping_blinn.frag"
+BLINN = ROOT / "grader" / "data" / "reference_shaders" / "normal_mapping_blinn.frag"
 
 #: dFdx/dFdy of the texel coordinate, as GL computes the level: log2 of the larger one
 LOD_PROBE = """#version 330 core

@@ -8,6 +8,6 @@ cp docs/gradescope/run_autograder /autograder/run_autograder
 chmod +x /autograder/run_autograder
 make setup   # the .venv, and the Mesa/EGL packages via apt (root)
 # render every reference once now, so that grading a student does not pay for it
-for f in reference_shaders/normal_mapping_phong.frag reference_shaders/shadow_mapping.frag; do
+for f in grader/data/reference_shaders/normal_mapping_phong.frag grader/data/reference_shaders/shadow_mapping.frag; do
   .venv/bin/shader-grader check "$f" > /dev/null || true
 done

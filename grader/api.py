@@ -149,6 +149,13 @@ def template(
     return target
 
 
+def build_kit(*, out: Path, progress: Any = None) -> Any:
+    """The student kit (grader.kit): a folder, or a zip when ``out`` ends in .zip."""
+    from grader import kit
+
+    return kit.build(out=out, progress=progress)
+
+
 class StudentFileError(GraderError):
     """The student's file cannot be rendered (compile error, too heavy): exit status 1."""
 

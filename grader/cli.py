@@ -140,6 +140,29 @@ def template(exercise: str, out: Path | None, language: str, force: bool) -> Non
     click.echo(f"  shader-grader check {path}")
 
 
+@main.group()
+def kit() -> None:
+    """The student kit: a grader without the solutions, for students to self-check."""
+
+
+@kit.command("build")
+@click.option(
+    "--out",
+    type=click.Path(path_type=Path),
+    required=True,
+    help="A new folder, or a .zip that 'pip install' installs.",
+)
+def kit_build(out: Path) -> None:
+    """Build the kit: the grader, the scenes and templates, and stored renders of the
+    references and known mistakes in place of their sources."""
+    result = api.build_kit(out=out, progress=lambda line: click.echo(line, err=True))
+    click.echo(
+        f"wrote {result.path} ({result.bytes / 1e6:.1f} MB, {result.files} files; evidence "
+        f"rendered by {result.manifest.renderer.get('renderer', '?')})"
+    )
+    click.echo(f"students install it with: pip install {result.path.name}")
+
+
 _RENDER = api.defaults(api.render)
 
 

@@ -17,6 +17,7 @@ import numpy as np
 from grader import arraystore, metrics, paths
 from grader.checks import RenderSet
 from grader.errors import ConfigError
+from grader.evidence import Store
 from grader.frontend import Prepared
 from grader.mistakes import Mistake, Pair, pairs
 from grader.references import reference_files, render_set
@@ -57,17 +58,23 @@ class Diagnoser:
         mistakes: tuple[Mistake, ...],
         *,
         key: str,
+        stored: Store | None = None,
     ) -> None:
+        """``stored``: a kit's evidence, which holds the renders in place of the sources."""
         self.r = renderer
         self.scene = scene
         self.canonical = canonical
         self.mistakes = mistakes
-        self.pairs: tuple[Pair, ...] = pairs(mistakes)
+        self.pairs: tuple[Pair, ...] = stored.pairs(mistakes) if stored else pairs(mistakes)
         self.variants = VARIANTS[scene.exercise]
-        analysis = renderer.analysis_program()
-        cover = {p.name: renderer.render(analysis, p)[..., 3] > 0.5 for p in canonical}
         self.keys = [(v, p.name) for p in canonical for v in self.variants]
-        self.cover = np.stack([cover[k[1]] for k in self.keys])  # (renders, h, w)
+        if stored is not None:
+            names, stack, cover_stack = stored.diagnosis()
+            self.cover = cover_stack  # the evidence's own: another driver may cover a pixel more
+        else:
+            analysis = renderer.analysis_program()
+            cover = {p.name: renderer.render(analysis, p)[..., 3] > 0.5 for p in canonical}
+            self.cover = np.stack([cover[k[1]] for k in self.keys])  # (renders, h, w)
         # weight of each covered pixel: 1 / (its render's covered pixels x renders x channels)
         per_render = np.maximum(self.cover.sum(axis=(1, 2)), 1) * len(self.keys) * 3
         self.weights = (np.ones(self.cover.shape, np.float32) / per_render[:, None, None])[
@@ -75,8 +82,11 @@ class Diagnoser:
         ]
         #: (sets, covered pixels, 3), float16 as rendered: the disk cache holds it packed, so
         #: a cold process reads one array instead of stacking 90 render sets (0.6 s)
-        cache = paths.cache_dir() / f"diagnosis-{scene.exercise}-{key}.sga"
-        self.names, self.stack = self._packed(cache)
+        if stored is not None:
+            self.names, self.stack = names, stack
+        else:
+            cache = paths.cache_dir() / f"diagnosis-{scene.exercise}-{key}.sga"
+            self.names, self.stack = self._packed(cache)
         self.index = {n: i for i, n in enumerate(self.names)}
 
     def _packed(self, cache: Path) -> tuple[list[str], np.ndarray]:

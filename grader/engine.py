@@ -20,6 +20,7 @@ import numpy as np
 from grader import checks, digest, gl, interface, limits, loops, metrics
 from grader.checks import Evidence, RenderSet
 from grader.diagnose import Diagnoser
+from grader.evidence import Store, open_store
 from grader.frontend import prepare
 from grader.limits import TimeLimit
 from grader.mistakes import load_mistakes
@@ -102,7 +103,9 @@ class Graded:
 class Grader:
     """Grades submissions of one exercise in this process (one GL context, cached references)."""
 
-    def __init__(self, settings: Settings) -> None:
+    def __init__(self, settings: Settings, *, store: Store | None = None) -> None:
+        """``store``: stored evidence to compare with instead of live reference renders; by
+        default a kit's own (grader.evidence), none in a full install."""
         self.settings = settings
         self.exercise = settings.exercise
         self.size = settings.size
@@ -110,7 +113,10 @@ class Grader:
         canonical = self.scene.select("canonical")
         self.canonical = canonical if settings.pose_set == "all" else canonical[::2]
         self.rubric: Rubric = load_rubric(self.exercise, settings.rubric)
-        self.mistakes = load_mistakes(self.exercise)
+        self.store = store if store is not None else open_store(self.exercise)
+        if self.store is not None:
+            self.store.require(size=self.size, pose_set=settings.pose_set)
+        self.mistakes = self.store.mistakes() if self.store else load_mistakes(self.exercise)
         self.ctx = gl.shared_context()
         self.info = gl.renderer_info(self.ctx)
         self.renderer = Renderer(self.ctx, self.scene, size=self.size)
@@ -126,6 +132,7 @@ class Grader:
             settings.pose_set,
             self.info["renderer"],
             self.info["version"],
+            self.store.digest if self.store else "live",
         )
 
     # -- what does not depend on the student ---------------------------------------------
@@ -134,7 +141,12 @@ class Grader:
         if self._fixed is None:
             with limits.paused():  # made once per machine: never charged to a student
                 self._fixed = make_fixed(
-                    self.renderer, self.scene, self.canonical, self.exercise, key=self.cache_key
+                    self.renderer,
+                    self.scene,
+                    self.canonical,
+                    self.exercise,
+                    key=self.cache_key,
+                    stored=self.store,
                 )
         return self._fixed
 
@@ -143,7 +155,12 @@ class Grader:
             with limits.paused():
                 small = Renderer(self.ctx, self.scene, size=DIAGNOSIS_SIZE)
                 self._diagnoser = Diagnoser(
-                    small, self.scene, self.canonical, self.mistakes, key=self.cache_key
+                    small,
+                    self.scene,
+                    self.canonical,
+                    self.mistakes,
+                    key=self.cache_key,
+                    stored=self.store,
                 )
         return self._diagnoser
 
@@ -278,6 +295,7 @@ class Grader:
             size=self.size,
             timings={k: round(v, 4) for k, v in timings.items()},
             time_limit=self.time_limit(),
+            evidence=self.store.describe(self.info) if self.store else None,
         )
         return Graded(report, shots)
 
@@ -354,7 +372,7 @@ class Grader:
     def _picture_maker(self) -> Pictures:
         if self._pictures is None:
             big = Renderer(self.ctx, self.scene, size=PICTURE_SIZE)
-            self._pictures = Pictures(big, self.canonical)
+            self._pictures = Pictures(big, self.canonical, stored=self.store)
         return self._pictures
 
     def close(self) -> None:

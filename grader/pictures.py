@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 
 from grader import images, limits, metrics
+from grader.evidence import Store
 from grader.frontend import Prepared
 from grader.references import reference_files
 from grader.render import Renderer
@@ -43,9 +44,13 @@ class Picture:
 
 
 class Pictures:
-    def __init__(self, renderer: Renderer, canonical: tuple[Pose, ...]) -> None:
+    def __init__(
+        self, renderer: Renderer, canonical: tuple[Pose, ...], *, stored: Store | None = None
+    ) -> None:
+        """``stored``: a kit's evidence, which holds the references' pictures."""
         self.r = renderer
         self.canonical = canonical
+        self.stored = stored
         self._refs: dict[str, dict[str, tuple[np.ndarray, bytes]]] = {}
 
     def _reference(self, name: str) -> dict[str, tuple[np.ndarray, bytes]]:
@@ -55,6 +60,12 @@ class Pictures:
         return self._refs[name]
 
     def _render_reference(self, name: str) -> dict[str, tuple[np.ndarray, bytes]]:
+        if self.stored is not None:
+            stored = self.stored.pictures(name)
+            return {
+                p.name: (stored[p.name], images.to_web_bytes(stored[p.name]))
+                for p in self.canonical
+            }
         prog = self.r.own_program(reference_files(self.r.scene.exercise)[name])
         shots = {}
         for pose in self.canonical:

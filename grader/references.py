@@ -18,6 +18,7 @@ import numpy as np
 from grader import arraystore, limits, paths
 from grader.checks import RenderSet
 from grader.errors import ConfigError
+from grader.evidence import Store
 from grader.render import Program, Renderer
 from grader.scene import Pose, Reading, Scene
 
@@ -106,36 +107,56 @@ COST = ("cpu", "reference")
 
 
 def make_fixed(
-    r: Renderer, scene: Scene, canonical: tuple[Pose, ...], exercise: str, *, key: str
+    r: Renderer,
+    scene: Scene,
+    canonical: tuple[Pose, ...],
+    exercise: str,
+    *,
+    key: str,
+    stored: Store | None = None,
 ) -> Fixed:
-    """From the disk cache when its key matches, else rendered (and cached)."""
+    """From the disk cache when its key matches, else rendered (and cached). ``stored``: a
+    kit's evidence in place of the references' sources; the template is rendered live (its
+    source is in the kit), by the driver that renders the student."""
     cache = paths.cache_dir() / f"references-{exercise}-{key}.sga"
     sets = load_sets(cache)
     if sets is None or not {"gbuffer", "template", "cost"} <= sets.keys():
-        sets = {}
-        for name, f in reference_files(exercise).items():
-            prog = r.own_program(f)
-            t = limits.cpu_seconds()
-            sets[f"reference:{name}"] = render_set(r, prog, scene, canonical)
-            sets.setdefault("cost", RenderSet({COST: np.array([limits.cpu_seconds() - t])}))
-            r.release_program(prog)
-            for reading in scene.readings:
-                text = f.read_text(encoding="utf-8")
-                prog = (
-                    r.own_program(f, text=reading_source(text, reading.name, file=f))
-                    if reading.edit
-                    else r.own_program(f)
-                )
-                sets[f"reading:{reading_name(name, reading)}"] = render_set(
-                    r, prog, scene, canonical, texture_filter=reading.filter
-                )
-                r.release_program(prog)
+        sets = stored.sets() if stored is not None else _render_references(r, scene, canonical)
         prog = r.own_program(template_file(exercise))
         sets["template"] = render_set(r, prog, scene, canonical)
         r.release_program(prog)
-        analysis = r.analysis_program()
-        sets["gbuffer"] = RenderSet({("g", p.name): r.render(analysis, p) for p in scene.poses})
         save_sets(cache, sets)
+    return _fixed(sets)
+
+
+def _render_references(
+    r: Renderer, scene: Scene, canonical: tuple[Pose, ...]
+) -> dict[str, RenderSet]:
+    """The references and their readings, with the first one's cost, and the G-buffers."""
+    sets: dict[str, RenderSet] = {}
+    for name, f in reference_files(scene.exercise).items():
+        prog = r.own_program(f)
+        t = limits.cpu_seconds()
+        sets[f"reference:{name}"] = render_set(r, prog, scene, canonical)
+        sets.setdefault("cost", RenderSet({COST: np.array([limits.cpu_seconds() - t])}))
+        r.release_program(prog)
+        for reading in scene.readings:
+            text = f.read_text(encoding="utf-8")
+            prog = (
+                r.own_program(f, text=reading_source(text, reading.name, file=f))
+                if reading.edit
+                else r.own_program(f)
+            )
+            sets[f"reading:{reading_name(name, reading)}"] = render_set(
+                r, prog, scene, canonical, texture_filter=reading.filter
+            )
+            r.release_program(prog)
+    analysis = r.analysis_program()
+    sets["gbuffer"] = RenderSet({("g", p.name): r.render(analysis, p) for p in scene.poses})
+    return sets
+
+
+def _fixed(sets: dict[str, RenderSet]) -> Fixed:
     return Fixed(
         refs={k.split(":", 1)[1]: v for k, v in sets.items() if k.startswith("reference:")},
         template=sets["template"],

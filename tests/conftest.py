@@ -75,3 +75,28 @@ def _reports_follow_the_schema() -> Iterator[None]:
     Report.to_json = checked  # type: ignore[method-assign]
     yield
     Report.to_json = plain  # type: ignore[method-assign]
+
+
+# -- the student kit, built once for the session (tests/test_kit.py, tests/test_corpus.py) -----
+
+
+@pytest.fixture(scope="session")
+def kit_zip(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """`shader-grader kit build` as a TA runs it: the zip students install."""
+    from grader import api
+
+    out = tmp_path_factory.mktemp("kit") / "kit.zip"
+    api.build_kit(out=out)
+    return out
+
+
+@pytest.fixture(scope="session")
+def kit_folder(kit_zip: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The kit unpacked: its top folder."""
+    import zipfile
+
+    where = tmp_path_factory.mktemp("kit-unpacked")
+    with zipfile.ZipFile(kit_zip) as z:
+        z.extractall(where)
+    (top,) = where.iterdir()
+    return top

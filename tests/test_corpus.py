@@ -118,3 +118,44 @@ def test_thresholds_keep_a_margin(graders: Any, exercise: str) -> None:
         if m.correct_margin < MARGIN or (m.mistake_margin is not None and m.mistake_margin < MARGIN)
     ]
     assert not problems, "; ".join(problems)
+
+
+# -- the student kit grades the corpus as the live grader does ------------------------------
+
+
+@pytest.fixture(scope="module")
+def kit_graders(kit_folder: Path) -> Any:
+    """Graders on the built kit's stored evidence (in this process, beside the live ones)."""
+    from grader import evidence
+
+    root = kit_folder / "grader" / "data" / evidence.FOLDER
+    manifest = evidence.Manifest.read(root / evidence.MANIFEST)
+    made = {
+        ex: Grader(Settings(exercise=ex), store=evidence.Store(root, manifest, ex))
+        for ex in EXERCISES
+    }
+    yield made
+    for g in made.values():
+        g.close()
+
+
+GRADED = [c for c in CASES if c.status != "timeout"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", GRADED, ids=[f"{c.exercise}/{c.file.name}" for c in GRADED])
+def test_kit_verdict_is_the_live_one(graders: Any, kit_graders: Any, case: Case) -> None:
+    """Status, passed, the failed checks and the diagnoses equal; the score within 1 point."""
+    live = grade(graders, case)
+    mine = (
+        kit_graders[case.exercise]
+        .grade(source=case.file.read_bytes(), submission=case.file.name)
+        .report.to_json()
+    )
+
+    def verdict(r: dict[str, Any]) -> tuple[Any, ...]:
+        failed = sorted(c["id"] for c in r["checks"] if not c["passed"])
+        return r["status"], r["passed"], failed, [d["id"] for d in r.get("diagnoses", [])]
+
+    assert verdict(mine) == verdict(live), f"kit {verdict(mine)}, live {verdict(live)}"
+    assert abs(mine["score"] - live["score"]) <= 1, f"kit {mine['score']}, live {live['score']}"

@@ -1,40 +1,29 @@
 """A normal install works, not only the checkout: the wheel carries the scenes, references and
 templates, and the installed CLI grades a file from a folder far from the repository.
 
-The fresh venv gets the wheel itself with ``--no-index`` and borrows the test venv's
-dependencies through a ``.pth`` line (a plain path entry: the checkout's editable finder is not
-loaded from it), so the test needs no network and still proves that nothing is read from the
-checkout.
+The fresh venv (tests/venvs.py) needs no network and still proves that nothing is read from
+the checkout.
 """
 
 from __future__ import annotations
 
 import json
-import subprocess
 import sys
-import sysconfig
 import zipfile
 from pathlib import Path
 
 import pytest
+from venvs import fresh_venv, run
 
 ROOT = Path(__file__).resolve().parent.parent
 
 pytestmark = pytest.mark.slow
 
 
-def _run(
-    *args: str | Path, cwd: Path, env: dict[str, str] | None = None
-) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [str(a) for a in args], cwd=cwd, capture_output=True, text=True, timeout=300, env=env
-    )
-
-
 @pytest.fixture(scope="module")
 def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
     out = tmp_path_factory.mktemp("wheel")
-    proc = _run(
+    proc = run(
         sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation",
         "-w", out, ROOT, cwd=ROOT,
     )  # fmt: skip
@@ -46,18 +35,7 @@ def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
 @pytest.fixture(scope="module")
 def installed(wheel: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The bin/ folder of a fresh venv holding the wheel."""
-    env = tmp_path_factory.mktemp("venv") / "env"
-    proc = _run(sys.executable, "-m", "venv", env, cwd=env.parent)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    python = env / "bin" / "python"
-    purelib = _run(
-        python, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])", cwd=env
-    ).stdout.strip()
-    ours = {sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]}
-    (Path(purelib) / "borrowed-deps.pth").write_text("\n".join(sorted(ours)) + "\n")
-    proc = _run(python, "-m", "pip", "install", "-q", "--no-deps", "--no-index", wheel, cwd=env)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    return env / "bin"
+    return fresh_venv(tmp_path_factory.mktemp("venv") / "env", wheel)
 
 
 def test_the_wheel_holds_every_data_file(wheel: Path) -> None:
@@ -79,7 +57,7 @@ def test_the_wheel_holds_every_data_file(wheel: Path) -> None:
 
 
 def test_the_installed_grader_reads_its_own_data(installed: Path, tmp_path: Path) -> None:
-    proc = _run(installed / "python", "-c", "import grader.paths as p; print(p.DATA)", cwd=tmp_path)
+    proc = run(installed / "python", "-c", "import grader.paths as p; print(p.DATA)", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr[-2000:]
     data = Path(proc.stdout.strip())
     assert data.is_relative_to(installed.parent), f"data read from {data}, not the venv"
@@ -88,7 +66,7 @@ def test_the_installed_grader_reads_its_own_data(installed: Path, tmp_path: Path
 def test_the_installed_cli_grades_a_file(installed: Path, tmp_path: Path) -> None:
     shader = tmp_path / "no_tbn.frag"
     shader.write_bytes((ROOT / "examples" / "normal-mapping" / "no_tbn.frag").read_bytes())
-    proc = _run(installed / "shader-grader", "check", shader, "--format", "json", cwd=tmp_path)
+    proc = run(installed / "shader-grader", "check", shader, "--format", "json", cwd=tmp_path)
     assert proc.returncode == 1, (proc.returncode, proc.stderr[-2000:])
     report = json.loads(proc.stdout)
     failed = {c["id"] for c in report["checks"] if not c["passed"]}
@@ -98,14 +76,14 @@ def test_the_installed_cli_grades_a_file(installed: Path, tmp_path: Path) -> Non
 def test_the_installed_cli_writes_a_template_that_grades_as_unchanged(
     installed: Path, tmp_path: Path
 ) -> None:
-    proc = _run(installed / "shader-grader", "template", "shadow-mapping", cwd=tmp_path)
+    proc = run(installed / "shader-grader", "template", "shadow-mapping", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr[-2000:]
     written = tmp_path / "shadow_mapping.frag"
     assert (
         written.read_bytes()
         == (ROOT / "grader" / "data" / "student_templates" / "shadow_mapping.frag").read_bytes()
     )
-    proc = _run(installed / "shader-grader", "check", written, "--format", "json", cwd=tmp_path)
+    proc = run(installed / "shader-grader", "check", written, "--format", "json", cwd=tmp_path)
     report = json.loads(proc.stdout)
     assert proc.returncode == 1 and report["status"] == "graded", (
         proc.returncode,
@@ -120,7 +98,7 @@ def test_data_elsewhere_still_wins(installed: Path, tmp_path: Path) -> None:
     import os
 
     env = {**os.environ, "SHADER_GRADER_DATA": str(tmp_path / "nowhere")}
-    proc = _run(
+    proc = run(
         installed / "shader-grader", "check", ROOT / "examples" / "normal-mapping" / "no_tbn.frag",
         cwd=tmp_path, env=env,
     )  # fmt: skip

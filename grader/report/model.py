@@ -259,6 +259,7 @@ _KNOWN = frozenset(
         "size",
         "timings",
         "time_limit",
+        "evidence",
         "student",
         "batch",
     }
@@ -289,6 +290,8 @@ class Report:
     timings: dict[str, float] = field(default_factory=dict)
     #: how long grading it could take (a timeout report: the limit it ran past)
     time_limit: TimeLimit | None = None
+    #: graded by a student kit: against stored evidence, made by which renderer (None: live)
+    evidence: dict[str, Any] | None = None
     student: Student | None = None
     batch: dict[str, Any] | None = None  # the batch's bookkeeping (cache keys, which file)
     extra: dict[str, Any] = field(default_factory=dict)
@@ -402,6 +405,8 @@ class Report:
             d["timings"] = dict(self.timings)
         if self.time_limit is not None:
             d["time_limit"] = self.time_limit.to_json()
+        if self.evidence is not None:
+            d["evidence"] = dict(self.evidence)
         if self.student is not None:
             d["student"] = self.student.to_json()
         if self.batch is not None:
@@ -464,6 +469,7 @@ class Report:
                 if isinstance(v, int | float) and not isinstance(v, bool)
             },
             time_limit=limit,
+            evidence=dict(data["evidence"]) if isinstance(data.get("evidence"), Mapping) else None,
             student=Student(
                 name=str(student.get("name") or ""),
                 participant=str(student["participant"]) if student.get("participant") else None,

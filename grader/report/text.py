@@ -98,4 +98,6 @@ def render_text(
     )
     if r.time_limit is not None:
         lines.append(_paint(f"Time limit: {r.time_limit.describe()}.", "dim", color))
+    if r.evidence is not None:
+        lines.append(_paint(f"Student kit: {r.evidence.get('text', '')}.", "dim", color))
     return "\n".join(lines) + "\n"

@@ -1,0 +1,333 @@
+"""Stored evidence: what a student kit holds in place of every solution-bearing source.
+
+Live grading renders the references, their readings and the known mistakes from their
+sources. A kit (``shader-grader kit build``) may not contain those sources, so it carries what
+they render instead, made once on the TA's machine: the reference and reading render sets and
+the G-buffers at the grading size, the known mistakes' (and pairs') diagnosis renders with
+their titles and hints, and the references' report pictures. The template's renders are not
+stored: its source is in the kit, and rendered live it is rendered by the student's own driver,
+as the student's shader is.
+
+One exercise's evidence is one arraystore file, xz-compressed in the kit (renders compress
+about 8:1 there) and unpacked once into the cache folder, so later cold checks read it at
+arraystore's speed. ``manifest.json`` beside it says what made it (grader version and source
+digest, scene and rubric digests, the renderer, the sizes), and a kit refuses settings its
+evidence was not made for.
+"""
+
+from __future__ import annotations
+
+import datetime
+import hashlib
+import json
+import lzma
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from grader import __version__, arraystore, digest, paths
+from grader.checks import RenderSet
+from grader.errors import ConfigError, UsageError
+from grader.mistakes import Mistake, Pair
+
+FOLDER = "evidence"
+MANIFEST = "manifest.json"
+FORMAT = 1
+#: Stored precision of each kind of array. Renders as float16: the verdicts on the whole
+#: corpus are the live ones (tests/test_kit.py), at half the size; the G-buffer keeps float32
+#: (positions and normals feed the checks' geometry).
+HALF = np.float16
+
+
+def folder() -> Path:
+    return paths.DATA / FOLDER
+
+
+@dataclass(frozen=True)
+class Manifest:
+    """What made a kit's evidence; read from and written to manifest.json."""
+
+    grader_version: str
+    source_digest: str
+    renderer: dict[str, str]
+    size: int
+    diagnosis_size: int
+    picture_size: int
+    made: str
+    #: exercise -> {"file", "sha256", "data", "rubric"}
+    exercises: dict[str, dict[str, str]]
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "format": FORMAT,
+            "grader_version": self.grader_version,
+            "source_digest": self.source_digest,
+            "renderer": dict(self.renderer),
+            "size": self.size,
+            "diagnosis_size": self.diagnosis_size,
+            "picture_size": self.picture_size,
+            "made": self.made,
+            "exercises": self.exercises,
+        }
+
+    @classmethod
+    def read(cls, path: Path) -> Manifest:
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, ValueError) as exc:
+            raise ConfigError(f"{path}: cannot read the kit's manifest: {exc}") from None
+
+        def need(key: str, kind: type | tuple[type, ...]) -> Any:
+            value = data.get(key) if isinstance(data, dict) else None
+            if not isinstance(value, kind) or isinstance(value, bool):
+                raise ConfigError(
+                    f"{path}: {key}: missing or not a {getattr(kind, '__name__', kind)}"
+                )
+            return value
+
+        if need("format", int) != FORMAT:
+            raise ConfigError(f"{path}: format: {data['format']} is not {FORMAT}; rebuild the kit")
+        return cls(
+            grader_version=need("grader_version", str),
+            source_digest=need("source_digest", str),
+            renderer={str(k): str(v) for k, v in need("renderer", dict).items()},
+            size=need("size", int),
+            diagnosis_size=need("diagnosis_size", int),
+            picture_size=need("picture_size", int),
+            made=need("made", str),
+            exercises={str(k): dict(v) for k, v in need("exercises", dict).items()},
+        )
+
+
+class Store:
+    """One exercise's stored evidence (see the module's docstring)."""
+
+    def __init__(self, root: Path, manifest: Manifest, exercise: str) -> None:
+        if exercise not in manifest.exercises:
+            raise ConfigError(f"{root / MANIFEST}: exercises: no evidence for {exercise}")
+        self.root = root
+        self.manifest = manifest
+        self.exercise = exercise
+        self.entry = manifest.exercises[exercise]
+        self._arrays: dict[str, np.ndarray] | None = None
+        self._meta: dict[str, Any] | None = None
+
+    # -- reading --------------------------------------------------------------------------
+
+    @property
+    def digest(self) -> str:
+        """Identifies this evidence in cache keys."""
+        return self.entry["sha256"][:20]
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        if self._arrays is None:
+            unpacked = paths.cache_dir() / f"evidence-{self.exercise}-{self.digest}.sga"
+            data = arraystore.load(unpacked)
+            if data is None:
+                packed = self.root / self.entry["file"]
+                try:
+                    blob = packed.read_bytes()
+                except OSError as exc:
+                    raise ConfigError(f"{packed}: cannot read the kit's evidence: {exc}") from None
+                if hashlib.sha256(blob).hexdigest() != self.entry["sha256"]:
+                    raise ConfigError(f"{packed}: damaged (its digest is not the manifest's)")
+                raw = lzma.decompress(blob)
+                unpacked.parent.mkdir(parents=True, exist_ok=True)
+                unpacked.write_bytes(raw)  # arraystore's own layout: load() reads it back
+                data = arraystore.load(unpacked)
+                if data is None:
+                    raise ConfigError(f"{packed}: not an evidence file of this grader")
+            self._arrays = data
+        return self._arrays
+
+    def meta(self) -> dict[str, Any]:
+        if self._meta is None:
+            path = self.root / f"{self.exercise}.json"
+            try:
+                self._meta = json.loads(path.read_text(encoding="utf-8"))
+            except (OSError, ValueError) as exc:
+                raise ConfigError(f"{path}: cannot read the kit's mistakes: {exc}") from None
+        return self._meta
+
+    def sets(self) -> dict[str, RenderSet]:
+        """The reference and reading render sets, the G-buffer and the reference's cost, as
+        references.make_fixed keeps them (float32, as the checks compute)."""
+        out: dict[str, RenderSet] = {}
+        for key, a in self.arrays().items():
+            kind, _, rest = key.partition("|")
+            if kind != "set":
+                continue
+            name, variant, pose = rest.split("|")
+            out.setdefault(name, RenderSet())[(variant, pose)] = (
+                a.astype(np.float32) if a.dtype == HALF else a
+            )
+        return out
+
+    def mistakes(self) -> tuple[Mistake, ...]:
+        """The known mistakes with their titles and hints; their sources are not in a kit."""
+        return tuple(
+            Mistake(
+                id=m["id"],
+                title=m["title"],
+                hint=m["hint"],
+                checks=tuple(m["checks"]),
+                source="",
+                file=self.root / f"{self.exercise}.json",
+                hint_hlsl=m.get("hint_hlsl", ""),
+                title_hlsl=m.get("title_hlsl", ""),
+                language=m.get("language", ""),
+            )
+            for m in self.meta()["mistakes"]
+        )
+
+    def pairs(self, mistakes: tuple[Mistake, ...]) -> tuple[Pair, ...]:
+        by_id = {m.id: m for m in mistakes}
+        return tuple(Pair(by_id[a], by_id[b], "") for a, b in self.meta()["pairs"])
+
+    def diagnosis(self) -> tuple[list[str], np.ndarray, np.ndarray]:
+        """The diagnosis stack's names, the stack and the coverage it was packed with."""
+        a = self.arrays()
+        return list(self.meta()["diagnosis_names"]), a["diag|stack"], a["diag|cover"]
+
+    def pictures(self, reference: str) -> dict[str, np.ndarray]:
+        """The reference's report pictures by pose (float32)."""
+        prefix = f"pic|{reference}|"
+        return {
+            k[len(prefix) :]: a.astype(np.float32)
+            for k, a in self.arrays().items()
+            if k.startswith(prefix)
+        }
+
+    def describe(self, live: dict[str, str]) -> dict[str, Any]:
+        """What a report says about the comparison: stored evidence, by which renderer."""
+        made = self.manifest.renderer.get("renderer", "?")
+        here = live.get("renderer", "?")
+        same = made == here and self.manifest.renderer.get("version") == live.get("version")
+        text = (
+            f"compared with stored evidence (the references rendered by {made}, "
+            f"{self.manifest.made[:10]}), not with live renders; your renders: {here}"
+            + ("" if same else ". Another renderer than the evidence's: see the kit's README")
+        )
+        return {
+            "stored": True,
+            "renderer": made,
+            "renderer_version": self.manifest.renderer.get("version", "?"),
+            "made": self.manifest.made,
+            "grader": f"{self.manifest.grader_version} ({self.manifest.source_digest})",
+            "same_renderer": same,
+            "text": text,
+        }
+
+    def require(self, *, size: int, pose_set: str) -> None:
+        """A kit grades only the settings its evidence was made for."""
+        if size != self.manifest.size:
+            raise UsageError(
+                f"this kit holds the references' renders at {self.manifest.size} px only; "
+                f"grade without --size (or with --size {self.manifest.size})"
+            )
+        if pose_set != "all":
+            raise UsageError("this kit holds the references' renders for every pose only")
+
+
+def open_store(exercise: str) -> Store | None:
+    """The installed kit's evidence for ``exercise``; None where the grader is not a kit."""
+    root = folder()
+    if not (root / MANIFEST).is_file():
+        return None
+    return Store(root, Manifest.read(root / MANIFEST), exercise)
+
+
+# -- writing (kit build) ------------------------------------------------------------------
+
+
+def collect(grader: Any) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+    """A live Grader's student-independent renders, as the arrays and metadata of a store."""
+    from grader.references import reference_files
+
+    fixed = grader.fixed()
+    arrays: dict[str, np.ndarray] = {}
+    for name, rs in fixed.refs.items():
+        arrays |= _set_arrays(f"reference:{name}", rs, HALF)
+    for name, rs in fixed.readings.items():
+        arrays |= _set_arrays(f"reading:{name}", rs, HALF)
+    gbuffer = RenderSet({("g", pose): img for pose, img in fixed.gbuffer.items()})
+    arrays |= _set_arrays("gbuffer", gbuffer, np.float32)
+    arrays["set|cost|cpu|reference"] = np.array([fixed.reference_cpu or 0.0])
+    diag = grader.diagnoser()
+    arrays["diag|stack"] = diag.stack
+    arrays["diag|cover"] = diag.cover
+    pictures = grader._picture_maker()
+    for name in reference_files(grader.exercise):
+        for pose, (img, _) in pictures._reference(name).items():
+            arrays[f"pic|{name}|{pose}"] = img.astype(HALF)
+    pair_ids = set(diag.names)  # a pair whose two changes do not build together has none
+    meta = {
+        "mistakes": [
+            {
+                "id": m.id,
+                "title": m.title,
+                "hint": m.hint,
+                "checks": list(m.checks),
+                "hint_hlsl": m.hint_hlsl,
+                "title_hlsl": m.title_hlsl,
+                "language": m.language,
+            }
+            for m in grader.mistakes
+        ],
+        "pairs": [[p.first.id, p.second.id] for p in diag.pairs if f"pair:{p.id}" in pair_ids],
+        "diagnosis_names": list(diag.names),
+    }
+    return arrays, meta
+
+
+def _set_arrays(name: str, rs: RenderSet, dtype: Any) -> dict[str, np.ndarray]:
+    return {f"set|{name}|{v}|{p}": np.asarray(a).astype(dtype) for (v, p), a in rs.items()}
+
+
+def write(
+    out: Path,
+    graders: list[Any],
+    *,
+    preset: int = 6,
+    progress: Callable[[str], None] | None = None,
+) -> Manifest:
+    """Write every grader's evidence and the manifest into ``out`` (a kit's data/evidence)."""
+    from grader.settings import DIAGNOSIS_SIZE, PICTURE_SIZE
+
+    out.mkdir(parents=True, exist_ok=True)
+    entries: dict[str, dict[str, str]] = {}
+    for g in graders:
+        if progress:
+            progress(f"{g.exercise}: rendering the references, readings and known mistakes")
+        arrays, meta = collect(g)
+        tmp = out / f"{g.exercise}.sga"
+        arraystore.save(tmp, arrays)
+        if progress:
+            progress(f"{g.exercise}: compressing {tmp.stat().st_size / 1e6:.0f} MB of renders")
+        packed = lzma.compress(tmp.read_bytes(), preset=preset)
+        tmp.unlink()
+        target = out / f"{g.exercise}.sga.xz"
+        target.write_bytes(packed)
+        (out / f"{g.exercise}.json").write_text(json.dumps(meta, indent=1), encoding="utf-8")
+        entries[g.exercise] = {
+            "file": target.name,
+            "sha256": hashlib.sha256(packed).hexdigest(),
+            "data": digest.data_digest(g.exercise),
+            "rubric": g.rubric.digest,
+        }
+    first = graders[0]
+    manifest = Manifest(
+        grader_version=__version__,
+        source_digest=digest.source_digest(),
+        renderer=dict(first.info),
+        size=first.size,
+        diagnosis_size=DIAGNOSIS_SIZE,
+        picture_size=PICTURE_SIZE,
+        made=datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        exercises=entries,
+    )
+    (out / MANIFEST).write_text(json.dumps(manifest.to_json(), indent=1), encoding="utf-8")
+    return manifest

@@ -228,6 +228,7 @@ def check(
     html: Path | None = None,
     language: str | None = None,
     entry: str | None = None,
+    extra_poses: Path | None = None,
 ) -> Report:
     """Grade one file. The GL work runs in a child process, within a CPU-time limit:
     ``timeout`` seconds, or by default derived from the reference's cost (grader.limits).
@@ -261,6 +262,7 @@ def check(
             timeout=timeout,
             language=language,
             entry=entry,
+            extra_poses=extra_poses,
         )
         report = failure_report(
             exercise=settings.exercise,
@@ -278,8 +280,10 @@ def check(
         timeout=timeout,
         language=language,
         entry=entry,
+        extra_poses=extra_poses,
     )
     rules = load_rubric(settings.exercise, rubric)  # a broken rubric is the caller's: exit 2 now
+    settings.check_data()
     try:
         answer = worker.grade_in_worker(settings, source=data, submission=name, html=html)
         return Report.from_json(answer)

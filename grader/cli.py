@@ -109,6 +109,12 @@ def _grading_options(*, what: str) -> Any:
             show_default=True,
             help="Render size in pixels (the calibrated size: docs/calibration.md).",
         )(fn)
+        fn = click.option(
+            "--extra-poses",
+            type=click.Path(path_type=Path, dir_okay=False, exists=True),
+            help="A YAML of private poses (as the scene's 'poses:') graded besides the "
+            "published ones; their pictures are never shown.",
+        )(fn)
         return click.option(
             "--rubric",
             type=click.Path(path_type=Path, dir_okay=False, exists=True),
@@ -241,6 +247,7 @@ def check(
     fmt: str,
     html: Path | None,
     rubric: Path | None,
+    extra_poses: Path | None,
     size: int,
     timeout: float | None,
     language: str | None,
@@ -261,6 +268,7 @@ def check(
             html=html,
             language=language,
             entry=entry,
+            extra_poses=extra_poses,
         )
     except GraderError as exc:
         if fmt == "json":  # a CI job parsing stdout still gets one JSON object
@@ -337,6 +345,7 @@ def batch(
     timeout: float | None,
     size: int,
     rubric: Path | None,
+    extra_poses: Path | None,
     progress: bool | None,
 ) -> None:
     """Grade every submission in PATH: a Moodle "download all submissions" zip or a folder."""
@@ -345,7 +354,9 @@ def batch(
     result = run_batch(
         path=path,
         out=out,
-        settings=Settings(exercise=exercise, size=size, rubric=rubric, timeout=timeout),
+        settings=Settings(
+            exercise=exercise, size=size, rubric=rubric, timeout=timeout, extra_poses=extra_poses
+        ),
         jobs=jobs,
         worksheet=worksheet,
         overwrite=overwrite,

@@ -29,7 +29,7 @@ from grader.references import Fixed, make_fixed, render_set
 from grader.render import Renderer, ShaderBuildError
 from grader.report.model import Diagnosis, Report
 from grader.rubric import Rubric, load_rubric
-from grader.scene import load_scene
+from grader.scene import load_scene, with_extra_poses
 from grader.scoring import (
     UNCHANGED,
     CheckCrashed,
@@ -110,12 +110,16 @@ class Grader:
         self.exercise = settings.exercise
         self.size = settings.size
         self.scene = load_scene(self.exercise)
+        if settings.extra_poses is not None:
+            self.scene = with_extra_poses(self.scene, settings.extra_poses)
         canonical = self.scene.select("canonical")
         self.canonical = canonical if settings.pose_set == "all" else canonical[::2]
         self.rubric: Rubric = load_rubric(self.exercise, settings.rubric)
         self.store = store if store is not None else open_store(self.exercise)
         if self.store is not None:
-            self.store.require(size=self.size, pose_set=settings.pose_set)
+            self.store.require(
+                size=self.size, pose_set=settings.pose_set, extra=settings.extra_poses
+            )
         self.mistakes = self.store.mistakes() if self.store else load_mistakes(self.exercise)
         self.ctx = gl.shared_context()
         self.info = gl.renderer_info(self.ctx)
@@ -133,6 +137,7 @@ class Grader:
             self.info["renderer"],
             self.info["version"],
             self.store.digest if self.store else "live",
+            self.scene.digest,  # with --extra-poses, the TA's file
         )
 
     # -- what does not depend on the student ---------------------------------------------
@@ -372,7 +377,8 @@ class Grader:
     def _picture_maker(self) -> Pictures:
         if self._pictures is None:
             big = Renderer(self.ctx, self.scene, size=PICTURE_SIZE)
-            self._pictures = Pictures(big, self.canonical, stored=self.store)
+            shown = tuple(p for p in self.canonical if not p.private)  # never the TA's own
+            self._pictures = Pictures(big, shown, stored=self.store)
         return self._pictures
 
     def close(self) -> None:

@@ -8,9 +8,9 @@ their titles and hints, and the references' report pictures. The template's rend
 stored: its source is in the kit, and rendered live it is rendered by the student's own driver,
 as the student's shader is.
 
-One exercise's evidence is one arraystore file, xz-compressed in the kit (renders compress
-about 8:1 there) and unpacked once into the cache folder, so later cold checks read it at
-arraystore's speed. ``manifest.json`` beside it says what made it (grader version and source
+One exercise's evidence is one xz-compressed blob in the kit (``pack``: renders compress about
+7:1) and unpacked once into the cache folder as an arraystore file, so later cold checks read
+it at arraystore's speed. ``manifest.json`` beside it says what made it (grader version and source
 digest, scene and rubric digests, the renderer, the sizes), and a kit refuses settings its
 evidence was not made for.
 """
@@ -134,12 +134,13 @@ class Store:
                     raise ConfigError(f"{packed}: cannot read the kit's evidence: {exc}") from None
                 if hashlib.sha256(blob).hexdigest() != self.entry["sha256"]:
                     raise ConfigError(f"{packed}: damaged (its digest is not the manifest's)")
-                raw = lzma.decompress(blob)
-                unpacked.parent.mkdir(parents=True, exist_ok=True)
-                unpacked.write_bytes(raw)  # arraystore's own layout: load() reads it back
-                data = arraystore.load(unpacked)
-                if data is None:
-                    raise ConfigError(f"{packed}: not an evidence file of this grader")
+                try:
+                    data = unpack(lzma.decompress(blob))
+                except (lzma.LZMAError, ValueError) as exc:
+                    raise ConfigError(
+                        f"{packed}: not an evidence file of this grader: {exc}"
+                    ) from None
+                arraystore.save(unpacked, data)  # a cache: failing to write only costs time
             self._arrays = data
         return self._arrays
 
@@ -209,8 +210,14 @@ class Store:
         text = (
             f"compared with stored evidence (the references rendered by {made}, "
             f"{self.manifest.made[:10]}), not with live renders; your renders: {here}"
-            + ("" if same else ". Another renderer than the evidence's: see the kit's README")
         )
+        if not same:
+            text += (
+                ". Your renderer is not the evidence's, so these verdicts are advisory: a check "
+                "near its threshold may go the other way. For the exact ones, run the kit's "
+                "Docker image (in the kit's folder: docker build -t shader-grader-kit . && "
+                'docker run --rm -v "$PWD:/work" shader-grader-kit check /work/FILE)'
+            )
         return {
             "stored": True,
             "renderer": made,
@@ -221,8 +228,10 @@ class Store:
             "text": text,
         }
 
-    def require(self, *, size: int, pose_set: str) -> None:
+    def require(self, *, size: int, pose_set: str, extra: Path | None = None) -> None:
         """A kit grades only the settings its evidence was made for."""
+        if extra is not None:
+            raise UsageError("a student kit grades the published poses only (no --extra-poses)")
         if size != self.manifest.size:
             raise UsageError(
                 f"this kit holds the references' renders at {self.manifest.size} px only; "
@@ -283,6 +292,38 @@ def collect(grader: Any) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
     return arrays, meta
 
 
+def pack(arrays: dict[str, np.ndarray]) -> bytes:
+    """Arrays as one blob for xz: a JSON header, then each array with its bytes shuffled
+    (all first bytes of the elements, then all second bytes, ...), which compresses renders
+    by a further 12 % and lets a quicker preset reach the same size."""
+    header = json.dumps([[k, a.dtype.name, list(a.shape)] for k, a in arrays.items()]).encode()
+    parts = [len(header).to_bytes(8, "little"), header]
+    for a in arrays.values():
+        flat = np.ascontiguousarray(a).reshape(-1).view(np.uint8)
+        parts.append(flat.reshape(-1, a.dtype.itemsize).T.tobytes())
+    return b"".join(parts)
+
+
+def unpack(blob: bytes) -> dict[str, np.ndarray]:
+    """``pack``'s arrays back; ValueError for anything that is not such a blob."""
+    n = int.from_bytes(blob[:8], "little")
+    header = json.loads(blob[8 : 8 + n])
+    out: dict[str, np.ndarray] = {}
+    at = 8 + n
+    for name, dtype, shape in header:
+        if dtype not in arraystore.DTYPES:
+            raise ValueError(f"{name}: dtype {dtype} is not stored")
+        dt = np.dtype(dtype)
+        count = int(np.prod(shape, dtype=np.int64))
+        size = count * dt.itemsize
+        if at + size > len(blob):
+            raise ValueError(f"{name}: the blob ends early")
+        planes = np.frombuffer(blob, np.uint8, size, at).reshape(dt.itemsize, count)
+        out[str(name)] = np.ascontiguousarray(planes.T).view(dt).reshape(shape)
+        at += size
+    return out
+
+
 def _set_arrays(name: str, rs: RenderSet, dtype: Any) -> dict[str, np.ndarray]:
     return {f"set|{name}|{v}|{p}": np.asarray(a).astype(dtype) for (v, p), a in rs.items()}
 
@@ -291,7 +332,7 @@ def write(
     out: Path,
     graders: list[Any],
     *,
-    preset: int = 6,
+    preset: int = 3,
     progress: Callable[[str], None] | None = None,
 ) -> Manifest:
     """Write every grader's evidence and the manifest into ``out`` (a kit's data/evidence)."""
@@ -303,12 +344,10 @@ def write(
         if progress:
             progress(f"{g.exercise}: rendering the references, readings and known mistakes")
         arrays, meta = collect(g)
-        tmp = out / f"{g.exercise}.sga"
-        arraystore.save(tmp, arrays)
         if progress:
-            progress(f"{g.exercise}: compressing {tmp.stat().st_size / 1e6:.0f} MB of renders")
-        packed = lzma.compress(tmp.read_bytes(), preset=preset)
-        tmp.unlink()
+            mb = sum(a.nbytes for a in arrays.values()) / 1e6
+            progress(f"{g.exercise}: compressing {mb:.0f} MB of renders")
+        packed = lzma.compress(pack(arrays), preset=preset)
         target = out / f"{g.exercise}.sga.xz"
         target.write_bytes(packed)
         (out / f"{g.exercise}.json").write_text(json.dumps(meta, indent=1), encoding="utf-8")

@@ -213,7 +213,7 @@ renderer is not the evidence's, and the Docker image gives you the exact one.
 
 
 def build(
-    *, out: Path, progress: Callable[[str], None] | None = None, preset: int = 6
+    *, out: Path, progress: Callable[[str], None] | None = None, preset: int = 3
 ) -> KitResult:
     """Build the kit into the folder ``out``, or into a zip when ``out`` ends in .zip."""
     from grader.engine import Grader

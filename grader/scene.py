@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import math
 from dataclasses import dataclass, field
@@ -66,6 +67,8 @@ class Pose:
     light_target: Vec3 | None = None
     uniforms: dict[str, UniformValue] = field(default_factory=dict)
     why: str = ""
+    #: a TA's private pose (--extra-poses): graded like the others, never shown to the student
+    private: bool = False
 
 
 @dataclass(frozen=True)
@@ -340,6 +343,26 @@ def load_scene(exercise: str, *, root: Path | None = None) -> Scene:
     )
     doc.done()
     return scene
+
+
+#: How private poses are named: apart from the scene's own, whatever the TA called them.
+PRIVATE_PREFIX = "extra-"
+
+
+def with_extra_poses(scene: Scene, file: Path) -> Scene:
+    """The scene with a TA's private poses added (``--extra-poses``): the same YAML as the
+    scene's own ``poses:`` section, checked the same way. A shader tuned to the published
+    poses meets poses it has never seen; the student is never shown them."""
+    doc = Node(load_yaml(file), file)
+    extra = _poses(doc.node("poses"), scene.exercise)
+    doc.done()
+    private = tuple(
+        dataclasses.replace(p, name=f"{PRIVATE_PREFIX}{p.name}", private=True) for p in extra
+    )
+    if not private:
+        raise ConfigError(f"{file}: poses: no pose in it")
+    h = hashlib.sha256(file.read_bytes()).hexdigest()[:16]
+    return dataclasses.replace(scene, poses=scene.poses + private, digest=f"{scene.digest}+{h}")
 
 
 def pose_uniforms(scene: Scene, pose: Pose) -> dict[str, UniformValue]:

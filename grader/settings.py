@@ -40,6 +40,8 @@ class Settings:
     timeout: float | None = None
     language: str | None = None  # None: detected per file
     entry: str | None = None  # HLSL entry point; None: from the technique
+    #: a TA's private poses (scene.with_extra_poses), graded besides the published ones
+    extra_poses: Path | None = None
 
     def __post_init__(self) -> None:
         if self.exercise not in EXERCISES:
@@ -61,8 +63,19 @@ class Settings:
             raise UsageError(f"--timeout must be positive, got {self.timeout}")
         if self.language is not None and self.language not in LANGUAGES:
             raise UsageError(f"unknown language {self.language!r}; choose glsl or hlsl")
-        if self.rubric is not None:
-            object.__setattr__(self, "rubric", Path(self.rubric))
+        for name in ("rubric", "extra_poses"):
+            if getattr(self, name) is not None:
+                object.__setattr__(self, name, Path(getattr(self, name)))
+
+    def check_data(self) -> None:
+        """Read the caller's own files (rubric, private poses) now: a broken one is a
+        ConfigError naming file and key before any worker starts."""
+        from grader.rubric import load_rubric
+        from grader.scene import load_scene, with_extra_poses
+
+        load_rubric(self.exercise, self.rubric)
+        if self.extra_poses is not None:
+            with_extra_poses(load_scene(self.exercise), self.extra_poses)
 
     def replace(self, **changes: Any) -> Settings:
         return dataclasses.replace(self, **changes)
@@ -70,7 +83,8 @@ class Settings:
     def to_json(self) -> dict[str, Any]:
         """Plain JSON for a worker's command line: a worker rebuilds exactly this object."""
         d = dataclasses.asdict(self)
-        d["rubric"] = str(self.rubric) if self.rubric is not None else None
+        for name in ("rubric", "extra_poses"):
+            d[name] = str(d[name]) if d[name] is not None else None
         return d
 
     @classmethod
@@ -79,10 +93,7 @@ class Settings:
         unknown = set(data) - known
         if unknown:
             raise UsageError(f"unknown settings: {', '.join(sorted(unknown))}")
-        d = dict(data)
-        if d.get("rubric") is not None:
-            d["rubric"] = Path(d["rubric"])
-        return cls(**d)
+        return cls(**data)  # __post_init__ makes the paths Paths
 
 
 def field_default(name: str) -> Any:

@@ -164,3 +164,63 @@ def test_the_kit_renders_and_writes_templates(installed: Path, tmp_path: Path) -
     )  # fmt: skip
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert len(list((tmp_path / "pics").glob("*.png"))) >= 10
+
+
+def test_the_kits_dockerfile_installs_the_kit(kit_folder: Path) -> None:
+    """No container engine here (nor on CI): the Dockerfile is linted instead. It installs the
+    system packages `make setup` installs, the kit itself, and runs the CLI."""
+    text = (kit_folder / "Dockerfile").read_text()
+    makefile = (ROOT / "Makefile").read_text()
+    wanted = set(re.search(r"APT_PACKAGES := (.*)", makefile).group(1).split())  # type: ignore[union-attr]
+    apt = re.search(r"apt-get install -y --no-install-recommends \\\s*\n\s*(.*?)\\", text)
+    assert apt and set(apt.group(1).split()) == wanted, (apt and apt.group(1), wanted)
+    lines = [ln.strip() for ln in text.splitlines() if ln.strip() and not ln.startswith("#")]
+    assert lines[0].startswith("FROM python:3."), lines[0]
+    assert "COPY . ." in lines and any(
+        ln.startswith("RUN pip install --no-cache-dir .") for ln in lines
+    )
+    assert lines[-1] == 'ENTRYPOINT ["shader-grader"]', lines[-1]
+    readme = (kit_folder / "README.md").read_text()
+    assert "docker build -t shader-grader-kit ." in readme and "wsl" in readme.lower()
+
+
+def _engine() -> bool:
+    docker = shutil.which("docker")
+    return bool(docker) and run(docker, "info", cwd=ROOT).returncode == 0  # type: ignore[arg-type]
+
+
+@pytest.mark.skipif(
+    not _engine(), reason="no container engine answers here (the Dockerfile is linted above)"
+)
+def test_the_kits_docker_image_builds_and_checks(kit_folder: Path, tmp_path: Path) -> None:
+    tag = "shader-grader-kit-test"
+    proc = run("docker", "build", "-q", "-t", tag, kit_folder, cwd=kit_folder)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    shutil.copy(ROOT / "examples" / "normal-mapping" / "no_tbn.frag", tmp_path / "no_tbn.frag")
+    proc = run(
+        "docker",
+        "run",
+        "--rm",
+        "-v",
+        f"{tmp_path}:/work",
+        tag,
+        "check",
+        "/work/no_tbn.frag",
+        cwd=tmp_path,
+    )
+    assert proc.returncode == 1 and "Student kit" in proc.stdout, (
+        proc.returncode,
+        proc.stdout[-1500:],
+    )
+
+
+def test_another_renderer_is_told_its_verdicts_are_advisory(kit_folder: Path) -> None:
+    from grader import evidence
+
+    root = kit_folder / "grader" / "data" / evidence.FOLDER
+    store = evidence.Store(root, evidence.Manifest.read(root / evidence.MANIFEST), "shadow-mapping")
+    same = store.describe(dict(store.manifest.renderer))
+    other = store.describe({"renderer": "NVIDIA H100/PCIe/SSE2", "version": "4.6.0 NVIDIA 550"})
+    assert same["same_renderer"] and "advisory" not in same["text"], same
+    assert not other["same_renderer"] and "advisory" in other["text"], other
+    assert "docker run" in other["text"] and "NVIDIA H100" in other["text"], other["text"]

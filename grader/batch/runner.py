@@ -197,6 +197,7 @@ def run_batch(
     t0 = time.monotonic()
     path, out = Path(path), Path(out)
     _check_call(path, out, jobs, worksheet, max_grade, columns)
+    settings.check_data()  # a broken rubric or pose file is the caller's: one line, now
     out.mkdir(parents=True, exist_ok=True)
     with OutputLock(out):
         tmp_html = _clear_leftovers(out)

@@ -156,6 +156,40 @@ def build_kit(*, out: Path, progress: Any = None) -> Any:
     return kit.build(out=out, progress=progress)
 
 
+def lab_report(
+    *,
+    out: Path,
+    name: str,
+    normal: Path | None = None,
+    shadow: Path | None = None,
+    notes: Path | None = None,
+    advanced: Path | None = None,
+) -> Path:
+    """The student's PDF report (grader.labreport): ``VO-V1-<ImePrezime>.pdf`` in ``out``."""
+    from grader import labreport
+
+    if normal is None and shadow is None:
+        raise UsageError("give --normal FILE, --shadow FILE or both")
+    for flag, path in (("--normal", normal), ("--shadow", shadow), ("--notes", notes)):
+        if path is not None and not path.is_file():
+            raise UsageError(f"{flag}: no such file: {path}")
+    if advanced is not None and not advanced.is_dir():
+        raise UsageError(f"--advanced: no such folder: {advanced}")
+    labreport.report_file_name(name)  # a name with no letters: say so before rendering
+    text = ""
+    if notes is not None:
+        try:
+            text = notes.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            raise UsageError(f"--notes: cannot read {notes}: {exc}") from None
+    parts = [
+        labreport.collect(path, exercise)
+        for exercise, path in (("normal-mapping", normal), ("shadow-mapping", shadow))
+        if path is not None
+    ]
+    return labreport.write_pdf(parts, student=name, notes=text, advanced=advanced, out=out)
+
+
 class StudentFileError(GraderError):
     """The student's file cannot be rendered (compile error, too heavy): exit status 1."""
 

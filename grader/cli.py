@@ -169,6 +169,46 @@ def kit_build(out: Path) -> None:
     click.echo(f"students install it with: pip install {result.path.name}")
 
 
+@main.command("report")
+@click.option(
+    "--normal", type=click.Path(path_type=Path, dir_okay=False), help="Your normal-mapping shader."
+)
+@click.option(
+    "--shadow", type=click.Path(path_type=Path, dir_okay=False), help="Your shadow-mapping shader."
+)
+@click.option("--name", required=True, help='Your name as in Moodle, e.g. "Ivana Horvat".')
+@click.option(
+    "--notes",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="Your explanations as Markdown; a heading files its text under a section.",
+)
+@click.option(
+    "--advanced",
+    type=click.Path(path_type=Path, file_okay=False),
+    help="A folder of pictures of the advanced task (PNG/JPEG).",
+)
+@click.option(
+    "--out",
+    type=click.Path(path_type=Path, file_okay=False),
+    required=True,
+    help="Folder for VO-V1-<ImePrezime>.pdf.",
+)
+def lab_report(
+    normal: Path | None,
+    shadow: Path | None,
+    name: str,
+    notes: Path | None,
+    advanced: Path | None,
+    out: Path,
+) -> None:
+    """Write the lab's PDF report: before/after pictures, the changed code, the checks, your
+    explanations, and your shader files attached."""
+    path = api.lab_report(
+        out=out, name=name, normal=normal, shadow=shadow, notes=notes, advanced=advanced
+    )
+    click.echo(f"wrote {path} ({path.stat().st_size / 1e3:.0f} KB): hand it in on Moodle")
+
+
 _RENDER = api.defaults(api.render)
 
 

@@ -83,10 +83,17 @@ def test_backup_looking_names_lose_a_tie() -> None:
 
 
 def test_nothing_usable_says_why() -> None:
+    p = pick_shader(_sub({"report.docx": b"PK\x03\x04"}), "normal-mapping")
+    assert p.source is None
+    assert p.reason == (
+        "no .frag/.glsl/.fx/.hlsl/.txt file in the submission; found: report.docx"
+    ), p.reason
+    # a PDF is read for the shader in it (tests/test_batch_pdf.py); a broken one says so
     p = pick_shader(_sub({"report.pdf": b"%PDF"}), "normal-mapping")
     assert p.source is None
     assert p.reason == (
-        "no .frag/.glsl/.fx/.hlsl/.txt file in the submission; found: report.pdf"
+        "no usable shader in the submission: report.pdf cannot be read as a PDF (it is "
+        "damaged, or not a PDF)"
     ), p.reason
     p = pick_shader(
         _sub({"a.frag": b"", "b.frag": b"\x00\x01ELF", "c.txt": b"hello"}), "normal-mapping"

@@ -13,6 +13,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import PurePosixPath
 
+from grader.batch import pdfsource
 from grader.batch.discover import MAX_FILE_BYTES, ReadLimitExceeded, StudentFile, Upload
 from grader.batch.onlinetext import code_of, extract_onlinetext
 
@@ -50,6 +51,8 @@ class Pick:
     candidates: tuple[str, ...] = ()
     #: Files not considered, with why.
     skipped: tuple[tuple[str, str], ...] = field(default=())
+    #: What the report says besides (a PDF not named as the handout asks, ...).
+    notes: tuple[str, ...] = field(default=())
 
 
 @dataclass(frozen=True)
@@ -82,6 +85,7 @@ def pick_shader(sub: Upload, exercise: str) -> Pick:
     other_names = [r for ex, (r, _m) in _EXERCISE_NAME.items() if ex != exercise]
     cands: list[_Candidate] = []
     skipped: list[tuple[str, str]] = []
+    notes: tuple[str, ...] = ()
     for f in sub.files:
         pure = PurePosixPath(f.path)
         ext = pure.suffix.lower()
@@ -94,6 +98,19 @@ def pick_shader(sub: Upload, exercise: str) -> Pick:
             continue
         if ext == ".zip":
             skipped.append((f.path, "is a zip: the files in it were considered"))
+            continue
+        if ext == ".pdf":
+            found, why, said = _from_pdf(f, sub.name, exercise)
+            notes += said
+            if why:
+                skipped.append((f.path, why))
+            for x in found:
+                path = f"{f.path}#{x.name}" if x.how == "attachment" else f.path
+                base = {"attachment": 29, "text": 24, "snippet": 18}[x.how]
+                score = base + _content_score(
+                    x.name, x.data, name_re, content_marker, other_names, other_markers
+                )
+                cands.append(_Candidate(path, x.data, score, len(pure.parts), x.note))
             continue
         if not (is_online or ext in SHADER_EXTENSIONS or ext in TEXT_EXTENSIONS):
             skipped.append((f.path, "is not a shader file type"))
@@ -137,23 +154,15 @@ def pick_shader(sub: Upload, exercise: str) -> Pick:
         if ext in TEXT_EXTENSIONS and not is_online and not looks:
             skipped.append((f.path, "does not look like a shader"))
             continue
-        score = 0
-        score += 30 if ext in SHADER_EXTENSIONS else 20 if is_online else 10
-        score += 8 if looks else 0
-        if name_re.search(pure.name):
-            score += 6
-        elif any(r.search(pure.name) for r in other_names):
-            score -= 12
-        if re.search(content_marker, data):
-            score += 4
-        elif any(re.search(m, data) for m in other_markers):
-            score -= 6
-        if _BACKUP_WORDS.search(pure.stem):
-            score -= 2
+        score = 30 if ext in SHADER_EXTENSIONS else 20 if is_online else 10
+        score += _content_score(
+            pure.name, data, name_re, content_marker, other_names, other_markers
+        )
         cands.append(_Candidate(f.path, data, score, len(pure.parts), note))
 
     if not cands:
-        return Pick(None, None, None, _nothing_usable(sub, skipped), skipped=tuple(skipped))
+        reason = _nothing_usable(sub, skipped)
+        return Pick(None, None, None, reason, skipped=tuple(skipped), notes=notes)
     cands.sort(key=lambda c: (-c.score, c.depth, c.path.casefold()))
     best = cands[0]
     digest = hashlib.sha256(best.data).hexdigest()
@@ -164,13 +173,78 @@ def pick_shader(sub: Upload, exercise: str) -> Pick:
         reason = (
             f"{len(rivals) + 1} different files look equally likely ({listed}); graded {best.path}"
         )
-        return Pick(best.path, best.data, digest, reason, True, names, tuple(skipped))
+        return Pick(best.path, best.data, digest, reason, True, names, tuple(skipped), notes)
     reason = f"graded {best.path}"
     if len(cands) > 1:
         reason += f" (best of {len(cands)} candidates)"
     if best.note:
         reason += f"; {best.note}"
-    return Pick(best.path, best.data, digest, reason, False, names, tuple(skipped))
+    return Pick(best.path, best.data, digest, reason, False, names, tuple(skipped), notes)
+
+
+def _content_score(
+    name: str,
+    data: bytes,
+    name_re: re.Pattern[str],
+    marker: bytes,
+    other_names: list[re.Pattern[str]],
+    other_markers: list[bytes],
+) -> int:
+    """What a file's name and content say of it being this exercise's shader."""
+    score = 8 if _SHADER_HINT.search(data) else 0
+    if name_re.search(name):
+        score += 6
+    elif any(r.search(name) for r in other_names):
+        score -= 12
+    if re.search(marker, data):
+        score += 4
+    elif any(re.search(m, data) for m in other_markers):
+        score -= 6
+    if _BACKUP_WORDS.search(PurePosixPath(name).stem):
+        score -= 2
+    return score
+
+
+def _from_pdf(
+    f: StudentFile, student: str, exercise: str
+) -> tuple[list[pdfsource.Found], str, tuple[str, ...]]:
+    """The shaders in a PDF upload (grader.batch.pdfsource), why none, and what the report
+    says of the PDF."""
+    if f.size > pdfsource.MAX_PDF_BYTES:
+        return [], f"is {_fmt_size(f.size)}, larger than the PDF limit", ()
+    try:
+        data = f.read(pdfsource.MAX_PDF_BYTES + 1)
+    except (ReadLimitExceeded, OSError) as exc:
+        return [], f"was not read: {exc}", ()
+    if len(data) > pdfsource.MAX_PDF_BYTES:
+        return [], "is larger than the PDF limit", ()
+    found: list[pdfsource.Found] = []
+    facts = None
+    why = ""
+    for template, entry in _templates(exercise):
+        found, facts, why = pdfsource.read_pdf(
+            data, file=f.path, student=student, exercise=exercise, template=template, entry=entry
+        )
+        if found:
+            break
+    said = facts.notes(PurePosixPath(f.path).name) if facts else ()
+    return found, why, said
+
+
+def _templates(exercise: str) -> list[tuple[str, str]]:
+    """The exercise's templates with the function a snippet replaces: main, the effect's PS."""
+    from grader.hlsl.effect import preprocess
+    from grader.references import template_file
+
+    glsl = template_file(exercise)
+    out = [(glsl.read_text(encoding="utf-8"), "main")]
+    fx = glsl.with_suffix(".fx")
+    if fx.is_file():
+        text = fx.read_text(encoding="utf-8")
+        entry = preprocess(text).technique_entry
+        if entry:
+            out.append((text, entry))
+    return out
 
 
 def _nothing_usable(sub: Upload, skipped: list[tuple[str, str]]) -> str:

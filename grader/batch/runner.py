@@ -314,6 +314,7 @@ class _Run:
         report = report.replace(
             exercise=self.settings.exercise,
             submission=item.origin,
+            warnings=report.warnings + tuple(n for n in pick.notes if n not in report.warnings),
             student=Student(upload.name, upload.participant),
             batch={
                 "key": upload.key,

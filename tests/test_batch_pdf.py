@@ -1,0 +1,148 @@
+"""A Moodle download of PDF reports grades: the shader attached to the PDF, a whole shader in
+its text, the lab's function alone spliced into the template; a PDF with no code goes to a
+person. PDFs come from `shader-grader report` (fpdf2) and from other producers: matplotlib's
+PDF backend (text typeset as a word processor would) and Pillow (a scanned page, no text)."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from grader import api
+from grader.batch import pdfsource
+from grader.batch.runner import run_batch
+from grader.settings import Settings
+
+ROOT = Path(__file__).resolve().parent.parent
+REFS = ROOT / "grader" / "data" / "reference_shaders"
+MISTAKE = ROOT / "tests" / "corpus" / "shadow-mapping" / "fail_huge_bias.frag"
+
+pytestmark = pytest.mark.slow
+
+
+def typeset(path: Path, title: str, code: str) -> None:
+    """A PDF as a word processor makes it: the code as text in a monospaced font."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.backends.backend_pdf import PdfPages
+
+    with PdfPages(path) as pages:
+        fig = plt.figure(figsize=(8.27, 11.69))
+        fig.text(0.05, 0.97, title, fontsize=14, va="top")
+        fig.text(0.05, 0.93, code, family="monospace", fontsize=6, va="top")
+        pages.savefig(fig)
+        plt.close(fig)
+
+
+def scanned(path: Path) -> None:
+    from PIL import Image
+
+    Image.new("RGB", (600, 800), (250, 250, 245)).save(path, "PDF")
+
+
+def function(text: str, name: str) -> str:
+    """The text of one function, as a student pastes it into a report."""
+    m = re.search(rf"^\w+\s+{name}\s*\(", text, re.M)
+    assert m, name
+    depth, start = 0, text.index("{", m.start())
+    for k in range(start, len(text)):
+        depth += {"{": 1, "}": -1}.get(text[k], 0)
+        if depth == 0:
+            return text[m.start() : k + 1]
+    raise AssertionError(f"{name} has no end")
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
+    root = tmp_path_factory.mktemp("download")
+    folders = {
+        "attached": "Ivana Horvat_2001_assignsubmission_file",
+        "whole": "Marko Marić_2002_assignsubmission_file",
+        "snippet": "Sara Perić_2003_assignsubmission_file",
+        "hlsl": "Eva Lukić_2005_assignsubmission_file",
+        "mistake": "Ivo Ban_2006_assignsubmission_file",
+        "nocode": "Tin Tomić_2004_assignsubmission_file",
+    }
+    for f in folders.values():
+        (root / f).mkdir()
+    api.lab_report(
+        out=root / folders["attached"], name="Ivana Horvat", shadow=REFS / "shadow_mapping.frag"
+    )
+    glsl = (REFS / "shadow_mapping.frag").read_text()
+    typeset(root / folders["whole"] / "izvjestaj.pdf", "Izvještaj, Marko Marić", glsl)
+    typeset(root / folders["snippet"] / "VO-V1-SaraPeric.pdf", "Moj main", function(glsl, "main"))
+    fx = (REFS / "shadow_mapping.fx").read_text()
+    typeset(root / folders["hlsl"] / "VO-V1-EvaLukic.pdf", "Pixel shader", function(fx, "PS"))
+    typeset(root / folders["mistake"] / "VO-V1-IvoBan.pdf", "Sjene", MISTAKE.read_text())
+    scanned(root / folders["nocode"] / "VO-V1-TinTomic.pdf")
+    out = tmp_path_factory.mktemp("graded")
+    result = run_batch(
+        path=root, out=out, settings=Settings(exercise="shadow-mapping"), jobs=2, progress=False
+    )
+    reports = {}
+    for key, folder in folders.items():
+        name = folder.split("_")[0]
+        (file,) = [
+            f
+            for f in (out / "reports").glob("*.json")
+            if json.loads(f.read_text())["student"]["name"] == name
+        ]
+        reports[key] = json.loads(file.read_text())
+    return {"result": result, "reports": reports}
+
+
+def test_the_attached_shader_is_graded(graded: dict[str, Any]) -> None:
+    r = graded["reports"]["attached"]
+    assert r["status"] == "graded" and r["score"] == 100, (r["status"], r["score"])
+    assert "attached to the PDF VO-V1-IvanaHorvat.pdf" in r["batch"]["pick"], r["batch"]["pick"]
+    assert not [w for w in r["warnings"] if "PDF" in w], r["warnings"]
+
+
+def test_a_whole_shader_in_the_text_is_graded(graded: dict[str, Any]) -> None:
+    r = graded["reports"]["whole"]
+    assert r["status"] == "graded" and r["score"] == 100, (r["status"], r["score"], r["batch"])
+    assert "in the text of the PDF izvjestaj.pdf" in r["batch"]["pick"], r["batch"]["pick"]
+    said = " ".join(r["warnings"])
+    assert "not named as the handout asks (VO-V1-MarkoMaric.pdf)" in said, said
+    assert "0 picture(s)" in said, said
+
+
+@pytest.mark.parametrize("who", ["snippet", "hlsl"])
+def test_the_function_alone_is_spliced_into_the_template(graded: dict[str, Any], who: str) -> None:
+    r = graded["reports"][who]
+    assert r["status"] == "graded" and r["score"] == 100, (r["status"], r["score"], r["batch"])
+    function = "main" if who == "snippet" else "PS"
+    assert f"holds only the function {function}()" in r["batch"]["pick"], r["batch"]["pick"]
+    assert r["language"] == ("glsl" if who == "snippet" else "hlsl"), r["language"]
+
+
+def test_a_mistake_in_a_pdf_fails_as_the_file_would(graded: dict[str, Any]) -> None:
+    r = graded["reports"]["mistake"]
+    failed = {c["id"] for c in r["checks"] if not c["passed"]}
+    assert r["status"] == "graded" and not r["passed"] and "shadow_placement" in failed, failed
+
+
+def test_a_pdf_without_code_needs_a_person(graded: dict[str, Any]) -> None:
+    r = graded["reports"]["nocode"]
+    assert r["status"] == "invalid_input", r["status"]
+    assert "holds no shader code" in r["message"], r["message"]
+    assert any("Tin Tomić" in who for who in graded["result"].needs_person)
+
+
+def test_a_damaged_pdf_is_no_shader_not_a_crash() -> None:
+    found, facts, why = pdfsource.read_pdf(
+        b"%PDF-1.4\n garbage", file="x.pdf", student="", exercise="shadow-mapping",
+        template="", entry="main",
+    )  # fmt: skip
+    assert found == [] and facts is None and "cannot be read as a PDF" in why, why
+
+
+def test_listing_numbers_and_typography_are_undone() -> None:
+    text = "1 void main() {\n2 \u2212 float a = 1.0;\n3 }\n"
+    assert pdfsource.clean(text) == "void main() {\n- float a = 1.0;\n}"

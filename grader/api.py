@@ -190,6 +190,57 @@ def lab_report(
     return labreport.write_pdf(parts, student=name, notes=text, advanced=advanced, out=out)
 
 
+def normal_map(
+    *,
+    photo: Path,
+    out: Path,
+    strength: float = 4.0,
+    blur: float = 0.0,
+    highpass: float = 0.0,
+    convention: str = "opengl",
+) -> Path:
+    """A tangent-space normal map from a photo (the advanced task; grader.normalmaps)."""
+    from PIL import Image
+
+    from grader import normalmaps
+
+    if not photo.is_file():
+        raise UsageError(f"no such file: {photo}")
+    rgb = normalmaps.from_photo(
+        normalmaps.load_gray(photo),
+        strength=strength,
+        blur=blur,
+        highpass=highpass,
+        convention=convention,
+    )
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        Image.fromarray(rgb, "RGB").save(out, format="PNG")
+    except OSError as exc:
+        raise UsageError(f"cannot write {out}: {exc.strerror or exc}") from None
+    return out
+
+
+def check_normal_map(
+    *, normal: Path, photo: Path | None = None, expect: str = "opengl"
+) -> list[Any]:
+    """What makes a normal map right, measured (grader.normalmaps.check)."""
+    import numpy as np
+    from PIL import Image, UnidentifiedImageError
+
+    from grader import normalmaps
+
+    if not normal.is_file():
+        raise UsageError(f"no such file: {normal}")
+    try:
+        with Image.open(normal) as img:
+            rgb = np.asarray(img.convert("RGB"))
+    except (OSError, UnidentifiedImageError) as exc:
+        raise UsageError(f"{normal}: not an image we can read ({exc})") from None
+    gray = normalmaps.load_gray(photo) if photo is not None else None
+    return normalmaps.check(rgb, photo=gray, expect=expect)
+
+
 class StudentFileError(GraderError):
     """The student's file cannot be rendered (compile error, too heavy): exit status 1."""
 

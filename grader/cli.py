@@ -209,6 +209,85 @@ def lab_report(
     click.echo(f"wrote {path} ({path.stat().st_size / 1e3:.0f} KB): hand it in on Moodle")
 
 
+_NORMAL = api.defaults(api.normal_map)
+
+
+@main.command("normalmap")
+@click.argument("photo", type=click.Path(path_type=Path, dir_okay=False))
+@click.option(
+    "--out",
+    type=click.Path(path_type=Path, dir_okay=False),
+    required=True,
+    help="The PNG to write.",
+)
+@click.option(
+    "--strength",
+    type=click.FloatRange(0.01, 1000),
+    default=_NORMAL["strength"],
+    show_default=True,
+    help="Relief: how steep a change of brightness is.",
+)
+@click.option(
+    "--blur",
+    type=click.FloatRange(0, 100),
+    default=_NORMAL["blur"],
+    show_default=True,
+    help="Gaussian blur (pixels) before the gradients: less noise.",
+)
+@click.option(
+    "--highpass",
+    type=click.FloatRange(0, 10000),
+    default=_NORMAL["highpass"],
+    show_default=True,
+    help="Remove brightness changes wider than this (pixels): the photo's lighting.",
+)
+@click.option(
+    "--convention",
+    type=click.Choice(["opengl", "directx"]),
+    default=_NORMAL["convention"],
+    show_default=True,
+    help="opengl: green up the picture; directx: down.",
+)
+def normalmap(
+    photo: Path, out: Path, strength: float, blur: float, highpass: float, convention: str
+) -> None:
+    """Make a tangent-space normal map from PHOTO (the advanced task)."""
+    path = api.normal_map(
+        photo=photo, out=out, strength=strength, blur=blur, highpass=highpass, convention=convention
+    )
+    click.echo(
+        f"wrote {path} ({convention} convention); check it with: shader-grader check-normalmap {path} --photo {photo}"
+    )
+
+
+@main.command("check-normalmap")
+@click.argument("normal", type=click.Path(path_type=Path, dir_okay=False))
+@click.option(
+    "--photo",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="The photo it was made from: the convention is judged against its shading.",
+)
+@click.option(
+    "--expect",
+    type=click.Choice(["opengl", "directx"]),
+    default="opengl",
+    show_default=True,
+    help="The convention the lab's shader reads.",
+)
+@click.pass_context
+def check_normalmap(ctx: click.Context, normal: Path, photo: Path | None, expect: str) -> None:
+    """Measure what makes NORMAL right: unit length, z > 0, integrability, the convention.
+
+    Exit status: 0 all good, 1 something to fix, 2 the call was wrong."""
+    findings = api.check_normal_map(normal=normal, photo=photo, expect=expect)
+    for f in findings:
+        mark = {True: "✓", False: "✗", None: "?"}[f.passed]
+        click.echo(f"{mark} {f.id}: {f.message} (threshold {f.threshold:g})")
+        if f.passed is False:
+            click.echo(f"    fix: {f.hint}")
+    ctx.exit(0 if all(f.passed is not False for f in findings) else 1)
+
+
 _RENDER = api.defaults(api.render)
 
 

@@ -209,6 +209,32 @@ def lab_report(
     click.echo(f"wrote {path} ({path.stat().st_size / 1e3:.0f} KB): hand it in on Moodle")
 
 
+@main.group()
+def explore() -> None:
+    """Pictures that explain what the lab asks about."""
+
+
+@explore.command("shadow-edges")
+@click.option(
+    "--out",
+    type=click.Path(path_type=Path, dir_okay=False),
+    required=True,
+    help="The PNG to write.",
+)
+@click.option(
+    "--shader",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="Your shadow-mapping shader for the first row (default: the reference).",
+)
+def explore_shadow_edges(out: Path, shader: Path | None) -> None:
+    """Why shadow edges look jagged: one edge at shadow-map sizes 128 to 2048, with and
+    without PCF, and the shadow map's texels on the scene."""
+    from grader import explore as ex
+
+    path = ex.shadow_edges(out=out, shader=shader)
+    click.echo(f"wrote {path}")
+
+
 _NORMAL = api.defaults(api.normal_map)
 
 

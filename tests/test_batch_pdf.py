@@ -146,3 +146,10 @@ def test_a_damaged_pdf_is_no_shader_not_a_crash() -> None:
 def test_listing_numbers_and_typography_are_undone() -> None:
     text = "1 void main() {\n2 \u2212 float a = 1.0;\n3 }\n"
     assert pdfsource.clean(text) == "void main() {\n- float a = 1.0;\n}"
+
+
+def test_a_title_that_names_the_function_is_not_its_head() -> None:
+    template = "#version 330 core\nout vec4 c;\nvoid main() {\n    c = vec4(0.0);\n}\n"
+    text = "Promijenjeni main()\nvoid main() {\n    c = vec4(1.0);\n}\nKraj."
+    got = pdfsource.spliced_snippet(text, template=template, entry="main")
+    assert got == "#version 330 core\nout vec4 c;\nvoid main() {\n    c = vec4(1.0);\n}\n", got

@@ -191,7 +191,9 @@ def whole_shader(text: str) -> str | None:
 
 def _function(text: str, name: str) -> tuple[int, int] | None:
     """Where the definition of ``name`` (its return type to its closing brace) is."""
-    m = re.search(rf"^[ \t]*[\w]+[ \t]+{re.escape(name)}\s*\([^;{{]*\)[^;{{]*\{{", text, re.M)
+    m = re.search(
+        rf"^[ \t]*[A-Za-z_]\w*[ \t]+{re.escape(name)}\s*\([^;{{()]*\)[^;{{()]*\{{", text, re.M
+    )
     if not m:
         return None
     end = _block_end(text, m.start())

@@ -63,21 +63,40 @@ def render(
     language: str | None = None,
     entry: str | None = None,
     timeout: float = 60.0,
+    scene: str = "scene",
+    diffuse: Path | None = None,
+    normal: Path | None = None,
 ) -> RenderResult:
-    """Render a shader at every pose of a set: one PNG per pose and a contact sheet."""
+    """Render a shader at every pose of a set: one PNG per pose and a contact sheet.
+
+    ``scene``: another scene of the exercise (``wall``: the advanced task, rendered without and
+    with the normal map, side by side); ``diffuse``/``normal``: photos in place of the scene's
+    own textures."""
+    from grader.scene import SCENE_FILES
+
     if poses not in RENDER_POSES:
         raise UsageError(f"unknown pose set {poses!r}; choose one of: {', '.join(RENDER_POSES)}")
     if not 16 <= size <= 4096:
         raise UsageError(f"--size must be between 16 and 4096, got {size}")
+    for flag, photo in (("--diffuse", diffuse), ("--normal", normal)):
+        if photo is not None and not photo.is_file():
+            raise UsageError(f"{flag}: no such file: {photo}")
     try:
         sub = read_submission(path, language=language)
     except SubmissionError as exc:
         raise StudentFileError(str(exc)) from None
     ex = resolve_exercise(exercise, sub)
+    if scene not in SCENE_FILES[ex]:
+        raise UsageError(
+            f"{ex} has no scene {scene!r}; choose one of: {', '.join(SCENE_FILES[ex])}"
+        )
     created = not out.exists()
     out.mkdir(parents=True, exist_ok=True)
     try:
-        answer = _render_in_child(sub, ex, out, size, poses, entry, timeout)
+        textures = {
+            k: str(v) for k, v in (("diffuseMap", diffuse), ("normalMap", normal)) if v is not None
+        }
+        answer = _render_in_child(sub, ex, out, size, poses, entry, timeout, scene, textures)
     except GraderError:
         if created and out.is_dir() and not any(out.iterdir()):
             out.rmdir()  # no picture was made: leave no empty folder behind
@@ -87,7 +106,15 @@ def render(
 
 
 def _render_in_child(
-    sub: Submission, ex: str, out: Path, size: int, poses: str, entry: str | None, timeout: float
+    sub: Submission,
+    ex: str,
+    out: Path,
+    size: int,
+    poses: str,
+    entry: str | None,
+    timeout: float,
+    scene: str = "scene",
+    textures: dict[str, str] | None = None,
 ) -> dict[str, Any]:
     from grader import worker
 
@@ -103,6 +130,8 @@ def _render_in_child(
                 "size": size,
                 "poses": poses,
                 "entry": entry,
+                "scene": scene,
+                "textures": textures or {},
             },
             timeout=timeout,
         )
@@ -257,8 +286,11 @@ def _render_child(
     size: int,
     poses: str,
     entry: str | None,
+    scene: str = "scene",
+    textures: dict[str, str] | None = None,
 ) -> dict[str, Any]:
     import hashlib
+    import tempfile
     import time
 
     from grader import gl, images
@@ -271,33 +303,78 @@ def _render_child(
     sub = Submission(
         name=name, text=text, language=language, sha256=hashlib.sha256(text.encode()).hexdigest()
     )
-    scene = load_scene(exercise)
     ctx = gl.shared_context()
-    renderer = Renderer(ctx, scene, size=size)
-    try:
-        prepared = prepare(sub, exercise=exercise, entry=entry)
-        try:
-            prog = renderer.program(prepared.glsl)
-        except ShaderBuildError as exc:
-            raise CompileFailure(parse_driver_log(exc.log, prepared.glsl)) from None
-    except CompileFailure as exc:
-        return {"compile_error": [m.as_dict() for m in exc.messages]}
     folder = Path(out)
-    stem = Path(name).stem
-    files, imgs = [], []
-    for pose in scene.select(poses):
+    stem = Path(name).stem + ("" if scene == "scene" else f"_{scene}")
+    with tempfile.TemporaryDirectory() as tmp:
+        looks = _scene_looks(load_scene(exercise, name=scene), scene, textures or {}, Path(tmp))
         try:
-            img = renderer.render(prog, pose, d3d=prepared.d3d, samplers=prepared.sampler_states)
-        except ShaderBuildError as exc:  # a uniform of the wrong type
-            return {"compile_error": [{"line": None, "message": exc.log}]}
-        imgs.append(img)
-        f = folder / f"{stem}_{pose.name}.png"
-        f.write_bytes(images.to_png_bytes(img))
-        files.append(str(f))
+            prepared = prepare(sub, exercise=exercise, entry=entry)
+        except CompileFailure as exc:
+            return {"compile_error": [m.as_dict() for m in exc.messages]}
+        files, imgs = [], []
+        for look, scene_data in looks.items():
+            renderer = Renderer(ctx, scene_data, size=size)
+            try:
+                try:
+                    prog = renderer.program(prepared.glsl)
+                except ShaderBuildError as exc:
+                    messages = parse_driver_log(exc.log, prepared.glsl)
+                    return {"compile_error": [m.as_dict() for m in messages]}
+                for pose in scene_data.select(poses):
+                    try:
+                        img = renderer.render(
+                            prog, pose, d3d=prepared.d3d, samplers=prepared.sampler_states
+                        )
+                    except ShaderBuildError as exc:  # a uniform of the wrong type
+                        return {"compile_error": [{"line": None, "message": exc.log}]}
+                    imgs.append(img)
+                    f = folder / f"{stem}_{pose.name}{look}.png"
+                    f.write_bytes(images.to_png_bytes(img))
+                    files.append(str(f))
+            finally:
+                renderer.release()
     sheet = folder / f"{stem}_sheet.png"
-    sheet.write_bytes(images.to_png_bytes(images.contact_sheet(imgs)))
-    renderer.release()
+    columns = len(imgs) // len(looks) if len(looks) > 1 else 4  # one row per look
+    sheet.write_bytes(images.to_png_bytes(images.contact_sheet(imgs, columns=columns)))
     return {"files": files, "sheet": str(sheet), "seconds": time.perf_counter() - start}
+
+
+#: The size photos are brought to for the wall: a power of two, as the scene's own textures.
+PHOTO_SIZE = 512
+
+
+def _scene_looks(scene: Any, name: str, textures: dict[str, str], tmp: Path) -> dict[str, Any]:
+    """The scene(s) to render, by file-name suffix: with the student's photos in place of the
+    textures; for the wall, without ("_without": a flat normal map) and with ("_with")."""
+    import dataclasses
+
+    from PIL import Image, UnidentifiedImageError
+
+    from grader.scene import TextureSpec
+
+    specs: dict[str, TextureSpec] = {}
+    for key, photo in textures.items():
+        target = tmp / f"{key}.png"
+        try:
+            with Image.open(photo) as im:
+                im.convert("RGB").resize((PHOTO_SIZE, PHOTO_SIZE), Image.Resampling.LANCZOS).save(
+                    target
+                )
+        except (OSError, UnidentifiedImageError) as exc:
+            raise UsageError(f"{photo}: not an image we can read ({exc})") from None
+        specs[key] = TextureSpec(file=target)
+
+    def textured(extra: dict[str, TextureSpec]) -> Any:
+        objects = tuple(
+            dataclasses.replace(o, textures={**o.textures, **specs, **extra}) for o in scene.objects
+        )
+        return dataclasses.replace(scene, objects=objects)
+
+    if name == "wall":
+        flat = TextureSpec(checker=((0.5, 0.5, 1.0), (0.5, 0.5, 1.0)))
+        return {"_without": textured({"normalMap": flat}), "_with": textured({})}
+    return {"": textured({})}
 
 
 OUR_ERRORS = ("GraderError", "ConfigError", "EnvironmentProblem", "UsageError")

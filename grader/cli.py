@@ -339,6 +339,23 @@ _RENDER = api.defaults(api.render)
     show_default=True,
     help="Which pose set to render.",
 )
+@click.option(
+    "--scene",
+    default=_RENDER["scene"],
+    show_default=True,
+    help="Another scene of the exercise: wall (normal mapping's advanced task: without and "
+    "with the normal map, side by side).",
+)
+@click.option(
+    "--diffuse",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="A photo in place of the scene's diffuse texture.",
+)
+@click.option(
+    "--normal",
+    type=click.Path(path_type=Path, dir_okay=False),
+    help="A normal map in place of the scene's (shader-grader normalmap makes one).",
+)
 @_language_options
 def render(
     file: Path,
@@ -346,6 +363,9 @@ def render(
     out: Path,
     size: int,
     poses: str,
+    scene: str,
+    diffuse: Path | None,
+    normal: Path | None,
     language: str | None,
     entry: str | None,
 ) -> None:
@@ -358,6 +378,9 @@ def render(
         poses=poses,
         language=language,
         entry=entry,
+        scene=scene,
+        diffuse=diffuse,
+        normal=normal,
     )
     for f in result.files:
         click.echo(f"wrote {f}")

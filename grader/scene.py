@@ -264,11 +264,16 @@ def _digest(folder: Path) -> str:
     return h.hexdigest()[:16]
 
 
+#: The scenes of an exercise besides the graded one (``scene.yaml``): ``render --scene NAME``.
+SCENE_FILES = {"normal-mapping": ("scene", "wall"), "shadow-mapping": ("scene",)}
+
+
 @cache
-def load_scene(exercise: str, *, root: Path | None = None) -> Scene:
-    """Load and validate a scene; cached, since scenes are immutable data."""
+def load_scene(exercise: str, *, root: Path | None = None, name: str = "scene") -> Scene:
+    """Load and validate a scene; cached, since scenes are immutable data. ``name``: another
+    scene of the exercise's folder (the advanced task's wall), for pictures only."""
     folder = (root or paths.SCENES) / exercise
-    file = folder / "scene.yaml"
+    file = folder / f"{name}.yaml"
     doc = Node(load_yaml(file), file)
     if doc.text("exercise") != exercise:
         raise doc.error("exercise", f"expected {exercise!r} (the folder's name)")

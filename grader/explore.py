@@ -18,6 +18,7 @@ from grader.config import Node, load_yaml
 from grader.errors import ConfigError, UsageError
 
 FOLDER = "explore"
+TITLE = "Why shadow edges look jagged"
 CAPTION = (
     "Each texel of the shadow map stores one depth seen from the light. Seen from the camera, "
     "one texel covers many pixels where the floor is close to the camera or steep to the light "
@@ -51,6 +52,31 @@ def _settings() -> dict[str, Any]:
     if not out["sizes"] or any(not 16 <= s <= 8192 for s in out["sizes"]):
         raise ConfigError(f"{file}: sizes: shadow-map sizes between 16 and 8192")
     return out
+
+
+def cached_picture() -> bytes | None:
+    """The reference's picture as PNG, made once per machine and grader version (the HTML
+    report of a shadow-mapping check shows it); None where this install has no explore data
+    or no reference (a student kit). Student-independent: never charged to a submission."""
+    from grader import digest, limits
+    from grader.references import reference_files
+
+    if not (paths.DATA / FOLDER).is_dir() or "lab" not in reference_files("shadow-mapping"):
+        return None
+    key = digest.grading_key(digest.source_digest(), digest.data_digest("shadow-mapping"))
+    cache = paths.cache_dir() / f"explore-shadow-edges-{key}.png"
+    try:
+        return cache.read_bytes()
+    except OSError:
+        pass
+    with limits.paused():
+        png = base64.b64decode(shadow_edges_child(shader=None)["png"])
+    try:
+        cache.parent.mkdir(parents=True, exist_ok=True)
+        cache.write_bytes(png)
+    except OSError:
+        pass  # a cache that cannot be written only costs time
+    return png
 
 
 def shadow_edges_child(*, shader: str | None) -> dict[str, Any]:

@@ -156,9 +156,13 @@ def _send(answers: IO[bytes], msg: dict[str, Any]) -> None:
     answers.flush()
 
 
-def grade_and_write(grader: Any, *, source: bytes, submission: str, html: Path | None) -> Any:
+def grade_and_write(
+    grader: Any, *, source: bytes, submission: str, html: Path | None, explain: bool = False
+) -> Any:
     """Grade with a warm Grader and write the HTML report with its pictures: the one step a
-    worker runs per submission (the pictures are rendered here, so the HTML is written here)."""
+    worker runs per submission (the pictures are rendered here, so the HTML is written here).
+    ``explain``: a shadow-mapping report also shows why shadow edges look jagged (`check`'s
+    report; a batch's 300 reports would each carry the same picture)."""
     from grader.report.model import Report
 
     graded = grader.grade(source=source, submission=submission, pictures=html is not None)
@@ -166,7 +170,14 @@ def grade_and_write(grader: Any, *, source: bytes, submission: str, html: Path |
     if html is not None and isinstance(report, Report):
         from grader.report import html as html_writer
 
-        html_writer.write(html, report, [p.as_dict() for p in graded.pictures])
+        extra = None
+        if explain and getattr(grader, "exercise", "") == "shadow-mapping":
+            from grader import explore
+
+            png = explore.cached_picture()
+            if png is not None:
+                extra = {"title": explore.TITLE, "png": png, "caption": explore.CAPTION}
+        html_writer.write(html, report, [p.as_dict() for p in graded.pictures], extra)
     return report
 
 
@@ -181,6 +192,7 @@ def _grade(grader: Any, req: dict[str, Any]) -> Any:
         source=base64.b64decode(req["source_b64"]),
         submission=req["submission"],
         html=Path(req["html"]) if req.get("html") else None,
+        explain=bool(req.get("explain")),
     )
     if not isinstance(report, Report):
         return report  # not ours to format: the parent validates it and says what is wrong
@@ -532,6 +544,7 @@ def grade_in_worker(
             "source_b64": base64.b64encode(source).decode("ascii"),
             "submission": submission,
             "html": str(html) if html is not None else None,
+            "explain": True,
         },
         None,
     )

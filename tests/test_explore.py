@@ -58,3 +58,16 @@ def test_pcf_turns_the_steps_into_a_ramp(picture: np.ndarray) -> None:
     nearest, pcf = tile(picture, 0, 1), tile(picture, 1, 1)
     between = [float(((t > 0.2) & (t < 0.45)).mean()) for t in (nearest, pcf)]
     assert between[1] > 1.5 * between[0], f"pixels between shadow and light: {between}"
+
+
+def test_a_shadow_mapping_checks_html_report_explains_the_edges(tmp_path: Path) -> None:
+    from grader import api
+
+    refs = ROOT / "grader" / "data" / "reference_shaders"
+    for name, shown in (("shadow_mapping.frag", True), ("normal_mapping_blinn.frag", False)):
+        html = tmp_path / f"{name}.html"
+        api.check(path=refs / name, html=html)
+        page = html.read_text(encoding="utf-8")
+        assert ("<h2 id=explain-h>Why shadow edges look jagged</h2>" in page) == shown, name
+        if shown:
+            assert explore.CAPTION in page and page.count("data:image/png;base64,") == 1

@@ -24,16 +24,28 @@ from grader.report.templating import render
 HEAT_FULL_SCALE = 0.25
 
 
-def render_html(report: Report | Mapping[str, Any], pictures: Sequence[Any] = ()) -> str:
-    """The page; ``pictures`` are ``grader.pictures.Picture``s or their ``as_dict()``s."""
+def render_html(
+    report: Report | Mapping[str, Any],
+    pictures: Sequence[Any] = (),
+    explain: Mapping[str, Any] | None = None,
+) -> str:
+    """The page; ``pictures`` are ``grader.pictures.Picture``s or their ``as_dict()``s;
+    ``explain``: a picture that explains what the lab asks about ({"title", "png", "caption"}:
+    a shadow-mapping check's jagged edges, grader.explore)."""
     return render(
         "report.html.j2",
         report=as_report(report),
         pictures=list(pictures),
+        explain=explain,
         heat_full_scale=HEAT_FULL_SCALE,
     )
 
 
-def write(path: Path, report: Report | Mapping[str, Any], pictures: Sequence[Any] = ()) -> None:
+def write(
+    path: Path,
+    report: Report | Mapping[str, Any],
+    pictures: Sequence[Any] = (),
+    explain: Mapping[str, Any] | None = None,
+) -> None:
     """Write atomically, so a killed run never leaves half a report (nor a stray temp file)."""
-    atomic_write(Path(path), render_html(report, pictures))
+    atomic_write(Path(path), render_html(report, pictures, explain))

@@ -127,3 +127,24 @@ def test_the_cli_wants_a_shader(tmp_path: Path) -> None:
     )
     assert proc.returncode == 2 and proc.stderr.count("\n") == 1, proc.stderr
     assert "--normal" in proc.stderr
+
+
+def test_the_advanced_task_gets_its_section_and_pictures(tmp_path: Path) -> None:
+    from PIL import Image
+
+    advanced = tmp_path / "advanced"
+    advanced.mkdir()
+    for name, colour in (("wall_without.png", (120, 60, 50)), ("wall_with.png", (140, 70, 60))):
+        Image.new("RGB", (64, 40), colour).save(advanced / name)
+    (advanced / "notes.txt").write_text("not a picture")
+    pdf = api.lab_report(
+        out=tmp_path / "out",
+        name="Ana Kovač",
+        shadow=REFS / "shadow_mapping.frag",
+        advanced=advanced,
+    )
+    reader = PdfReader(pdf)
+    text = "\n".join(p.extract_text() for p in reader.pages)
+    assert "Advanced task: a wall with a normal map from a photo" in text
+    assert "wall_with.png" in text and "wall_without.png" in text
+    assert sum(len(p.images) for p in reader.pages) == 4 + 2  # two poses before/after, two walls

@@ -64,7 +64,7 @@ def _from_hlsl(sub: Submission, *, exercise: str, entry: str | None) -> Prepared
         glsl=tr.glsl,
         language="hlsl",
         d3d=True,
-        warnings=sub.warnings + tuple(tr.warnings),
+        warnings=(tr.entry_note, *sub.warnings, *tr.warnings),
         sampler_states=dict(tr.sampler_states),
         translate_seconds=time.perf_counter() - start,
     )

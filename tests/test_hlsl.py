@@ -780,3 +780,191 @@ def test_translation_time(record_property: Any) -> None:
         record_property(f"translate_ms[{rel}]", round(timings[rel] * 1000, 1))
     # generous bound against a loaded CI machine; the figure itself is printed
     assert max(timings.values()) < 1.0
+
+
+# --------------------------------------------------------------------------- intrinsics
+# Each intrinsic the lab's effect files use, translated and rendered, against its Direct3D
+# definition (the HLSL reference's formulas), at inputs that reach its corners: negative
+# arguments, the gates of lit(), fmod's sign. a, b come in as uv, c, d, e as worldPos.
+
+
+def _lit(a: float, b: float, c: float, *_: float) -> list[float]:
+    return [1.0, max(a, 0.0), 0.0 if a < 0 or b < 0 else b**c, 1.0]
+
+
+def _frac(x: float) -> float:
+    return x - np.floor(x)
+
+
+M = np.array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 10.0]])
+INTRINSICS: dict[str, tuple[str, Any]] = {
+    "lit": ("lit(a, b, c)", _lit),
+    "saturate": (
+        "float4(saturate(a), saturate(b), saturate(c), 1)",
+        lambda a, b, c, *_: [min(max(x, 0), 1) for x in (a, b, c)] + [1],
+    ),
+    "lerp": (
+        "float4(lerp(a, b, c), lerp(c, a, 0.25), 0, 1)",
+        lambda a, b, c, *_: [a + (b - a) * c, c + (a - c) * 0.25, 0, 1],
+    ),
+    "frac": (
+        "float4(frac(a), frac(b), frac(c * 3.7), 1)",
+        lambda a, b, c, *_: [_frac(a), _frac(b), _frac(c * 3.7), 1],
+    ),
+    "fmod": (
+        "float4(fmod(a, 0.75), fmod(b, -0.6), fmod(c, 1.3), 1)",
+        lambda a, b, c, *_: [
+            float(np.fmod(a, 0.75)),
+            float(np.fmod(b, -0.6)),
+            float(np.fmod(c, 1.3)),
+            1,
+        ],
+    ),
+    "step": (
+        "float4(step(a, b), step(b, a), step(0.0, c), 1)",
+        lambda a, b, c, *_: [float(b >= a), float(a >= b), float(c >= 0), 1],
+    ),
+    "smoothstep": (
+        "float4(smoothstep(-0.5, 0.8, a), smoothstep(0.1, 0.2, b), 0, 1)",
+        lambda a, b, *_: [smoothstep(-0.5, 0.8, a), smoothstep(0.1, 0.2, b), 0, 1],
+    ),
+    "rsqrt": (
+        "float4(rsqrt(abs(a) + 0.5), rsqrt(c * c + 1.0), 0, 1)",
+        lambda a, b, c, *_: [1 / np.sqrt(abs(a) + 0.5), 1 / np.sqrt(c * c + 1), 0, 1],
+    ),
+    "reflect": (
+        "float4(reflect(float3(a, b, c), normalize(float3(d, e, 1.0))), 1)",
+        lambda a, b, c, d, e: [
+            *(
+                np.array([a, b, c])
+                - 2
+                * np.dot(normalize(np.array([d, e, 1.0])), [a, b, c])
+                * normalize(np.array([d, e, 1.0]))
+            ),
+            1,
+        ],
+    ),
+    "mul(v, M)": (
+        "float4(mul(float3(a, b, c), M), 1)",
+        lambda a, b, c, *_: [*(np.array([a, b, c]) @ M), 1],
+    ),
+    "mul(M, v)": (
+        "float4(mul(M, float3(a, b, c)), 1)",
+        lambda a, b, c, *_: [*(M @ np.array([a, b, c])), 1],
+    ),
+    "cross": (
+        "float4(cross(float3(a, b, c), float3(d, e, 1.0)), 1)",
+        lambda a, b, c, d, e: [*np.cross([a, b, c], [d, e, 1.0]), 1],
+    ),
+    "distance": (
+        "float4(distance(float3(a, b, c), float3(d, e, 0)), length(float2(a, b)), 0, 1)",
+        lambda a, b, c, d, e: [
+            float(np.linalg.norm([a - d, b - e, c])),
+            float(np.hypot(a, b)),
+            0,
+            1,
+        ],
+    ),
+    "pow": (
+        "float4(pow(abs(a) + 0.1, c), pow(2.0, b), 0, 1)",
+        lambda a, b, c, *_: [(abs(a) + 0.1) ** c, 2.0**b, 0, 1],
+    ),
+}
+POINTS = [
+    (0.3, 0.6, 8.0, 0.2, -0.4),
+    (-0.4, 0.7, 2.5, -1.1, 0.3),
+    (0.5, -0.2, 16.0, 0.7, 0.9),
+    (1.7, -1.3, -0.45, 0.0, -2.0),
+]
+
+
+@needs_tools
+@pytest.mark.parametrize("name", list(INTRINSICS))
+def test_intrinsic_matches_its_d3d_definition(ctx: Any, name: str) -> None:
+    expr, d3d = INTRINSICS[name]
+    source = f"""
+static const float3x3 M = {{ 1, 2, 3,  4, 5, 6,  7, 8, 10 }};
+float4 PS(float2 uv : TEXCOORD4, float3 p : TEXCOORD0) : COLOR0
+{{
+    float a = uv.x, b = uv.y, c = p.x, d = p.y, e = p.z;
+    return {expr};
+}}
+"""
+    glsl = hlsl.translate(source, exercise="normal-mapping").glsl
+    for a, b, c, d, e in POINTS:
+        inputs = {**NM_INPUTS, "uv": (a, b), "worldPos": (c, d, e)}
+        got = render(ctx, glsl, "normal-mapping", inputs=inputs)
+        want = np.array(d3d(a, b, c, d, e), dtype=np.float64)
+        np.testing.assert_allclose(
+            got, want, rtol=2e-5, atol=2e-5, err_msg=f"{name} at a, b, c, d, e = {(a, b, c, d, e)}"
+        )
+
+
+# --------------------------------------------------------------------------- effect files as handed in
+
+
+def corpus(rel: str) -> str:
+    return (ROOT / "tests" / "corpus" / rel).read_text(encoding="utf-8")
+
+
+@needs_tools
+def test_the_scenes_pixel_shader_is_graded_not_the_depth_pass() -> None:
+    src = corpus("shadow-mapping/pass_fx_depth_technique_first.fx")
+    tr = hlsl.translate(src, exercise="shadow-mapping")
+    assert tr.entry == "ShadowedScenePixelShader", tr.entry
+    assert "ShadowMapPixelShader, of technique ShadowMap, samples none" in tr.entry_note, (
+        tr.entry_note
+    )
+    assert "depth pass" in tr.entry_note and "--entry" in tr.entry_note
+    forced = hlsl.translate(src, exercise="shadow-mapping", entry="ShadowMapPixelShader")
+    assert forced.entry == "ShadowMapPixelShader" and "(--entry)" in forced.entry_note
+
+
+@needs_tools
+def test_compile_arguments_bind_the_uniform_parameters(ctx: Any) -> None:
+    source = """
+float4 PS(float2 uv : TEXCOORD4, uniform bool bRed, uniform float level) : COLOR0
+{
+    return bRed ? float4(level, 0, 0, 1) : float4(0, level, 0, 1);
+}
+technique T { pass P { PixelShader = compile ps_2_0 PS(true, 0.25); } }
+"""
+    tr = hlsl.translate(source, exercise="normal-mapping")
+    assert not [w for w in tr.warnings if "argument" in w or "bRed" in w], tr.warnings
+    np.testing.assert_allclose(render(ctx, tr.glsl, "normal-mapping"), [0.25, 0, 0, 1], atol=1e-6)
+    fewer = source.replace("PS(true, 0.25)", "PS(false)")
+    tr = hlsl.translate(fewer, exercise="normal-mapping")
+    assert any("gives no value for level" in w for w in tr.warnings), tr.warnings
+
+
+@needs_tools
+def test_a_sampler_without_its_texture_is_an_error_naming_it() -> None:
+    src = corpus("shadow-mapping/fail_compile_fx_sampler_without_texture.fx")
+    with pytest.raises(hlsl.HlslError) as err:
+        hlsl.translate(src, exercise="shadow-mapping")
+    (msg,) = err.value.messages
+    line = src.splitlines()[msg.line - 1]
+    assert "sampler2D shadowMap" in line, (msg.line, line)
+    assert "shadowMap" in msg.text and "Texture = <shadowTex>;" in msg.text, msg.text
+
+
+@needs_tools
+def test_a_struct_without_its_semicolon_is_a_parse_error_at_its_brace() -> None:
+    src = corpus("shadow-mapping/fail_compile_fx_struct_missing_semicolon.fx")
+    with pytest.raises(hlsl.HlslError) as err:
+        hlsl.translate(src, exercise="shadow-mapping")
+    msg = err.value.messages[0]
+    assert src.splitlines()[msg.line - 1].strip() == "}", msg.line
+    assert "';' expected" in msg.text and "PS_INPUT" in msg.text, msg.text
+
+
+@needs_tools
+def test_a_technique_naming_a_missing_function_cites_its_compile_line() -> None:
+    src = read("grader/data/reference_shaders/shadow_mapping.fx").replace(
+        "compile ps_3_0 PS()", "compile ps_3_0 PSMain()"
+    )
+    with pytest.raises(hlsl.HlslError) as err:
+        hlsl.translate(src, exercise="shadow-mapping")
+    msg = err.value.messages[0]
+    assert "compile ps_3_0 PSMain()" in src.splitlines()[msg.line - 1], msg.line
+    assert "'PSMain' not found" in msg.text, msg.text

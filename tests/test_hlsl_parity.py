@@ -93,6 +93,40 @@ PAIRS = [
     ),
 ]
 
+# effect files as students hand them in (issue 14), each with its GLSL twin
+PAIRS += [
+    (
+        "shadow-mapping",
+        "grader/data/reference_shaders/shadow_mapping.frag",
+        "tests/corpus/shadow-mapping/pass_fx_depth_technique_first.fx",
+    ),
+    (
+        "normal-mapping",
+        "grader/data/reference_shaders/normal_mapping_blinn.frag",
+        "tests/corpus/normal-mapping/pass_fx_compile_args_bind_uniform_parameters.fx",
+    ),
+    (
+        "normal-mapping",
+        "grader/data/reference_shaders/normal_mapping_blinn.frag",
+        "tests/corpus/normal-mapping/pass_fx_lit_intrinsic_blinn.fx",
+    ),
+    (
+        "shadow-mapping",
+        "tests/corpus/shadow-mapping/fail_no_perspective_divide.frag",
+        "tests/corpus/shadow-mapping/fail_fx_no_w_divide.fx",
+    ),
+    (
+        "shadow-mapping",
+        "tests/corpus/shadow-mapping/fail_clip_z_depth.frag",
+        "tests/corpus/shadow-mapping/fail_fx_clip_z_over_w_depth.fx",
+    ),
+    (
+        "shadow-mapping",
+        "tests/corpus/shadow-mapping/fail_v_flipped_d3d.frag",
+        "tests/corpus/shadow-mapping/fail_fx_opengl_bias_v_not_flipped.fx",
+    ),
+]
+
 V_FLIP_GLSL = ROOT / "tests/corpus/shadow-mapping/fail_v_flipped_d3d.frag"
 V_FLIP_HLSL = ROOT / "tests/corpus/shadow-mapping/fail_hlsl_v_plus_y_opengl.fx"
 

@@ -39,10 +39,17 @@ import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from grader.errors import EnvironmentProblem
 from grader.hlsl.detect import looks_like_hlsl
-from grader.hlsl.effect import choose_entry, no_entry_message, preprocess
+from grader.hlsl.effect import (
+    bind_arguments,
+    choose_entry,
+    no_entry_message,
+    preprocess,
+    rewrite_intrinsics,
+)
 from grader.hlsl.interface import plan_interface
 from grader.hlsl.messages import CompileMessage, HlslError
 from grader.hlsl.rewrite import rewrite
@@ -85,6 +92,44 @@ class Translation:
     sampler_states: dict[str, SamplerState]
     warnings: tuple[str, ...]
     seconds: float
+    #: which function was graded and why (every report says it)
+    entry_note: str = ""
+
+
+#: The textures the templates name for the grader's samplers (``Texture = <diffuseTex>``).
+TEMPLATE_TEXTURES = {"diffuseMap": "diffuseTex", "normalMap": "normalTex", "shadowMap": "shadowTex"}
+#: D3D9 sampler types: their sampler_state names the texture they read.
+_D3D9_SAMPLERS = {"sampler", "sampler1d", "sampler2d", "sampler3d", "samplercube"}
+
+
+def _check_samplers(pre: Any, entry: str) -> None:
+    """A D3D9 sampler whose sampler_state names no texture reads none in Direct3D: an error
+    naming the sampler (grading it with whichever texture would make the grade a guess)."""
+    from grader.hlsl.effect import samplers_used
+
+    used = samplers_used(pre, entry, tuple(pre.samplers))
+    problems = []
+    for name in used:
+        decl = pre.samplers[name]
+        if (
+            decl.type in _D3D9_SAMPLERS
+            and decl.states is not None
+            and not decl.states.get("texture")
+        ):
+            texture = TEMPLATE_TEXTURES.get(name)
+            fix = (
+                f"add 'Texture = <{texture}>;' as the template has it"
+                if texture
+                else "add 'Texture = <NAME>;' naming the texture it reads"
+            )
+            problems.append(
+                CompileMessage(
+                    decl.line,
+                    f"the sampler_state of {name} names no texture, so it reads none: {fix}",
+                )
+            )
+    if problems:
+        raise HlslError(problems)
 
 
 def translate(
@@ -102,13 +147,22 @@ def translate(
     if problem:
         raise EnvironmentProblem(problem)
     pre = preprocess(source.replace("\r\n", "\n").replace("\r", "\n"))
+    if pre.errors:
+        raise HlslError(pre.errors)
     warnings: list[str] = []
-    entry_name = choose_entry(pre, entry, warnings)
+    choice = choose_entry(pre, entry, SAMPLERS[exercise])
+    entry_name = choice.entry
+    _check_samplers(pre, entry_name)
+    text = pre.text
+    fn = pre.defs.get(entry_name)
+    if fn is not None:
+        text = bind_arguments(text, fn, choice.args, warnings, choice.line)
+    text = rewrite_intrinsics(text, pre)
 
     with tempfile.TemporaryDirectory(prefix="shader-grader-hlsl-") as tmp:
         src = Path(tmp) / safe_filename(filename)
         spv, glslang_warnings = glslang(
-            pre.text, entry_name, src, no_entry_message(entry_name, pre)
+            text, entry_name, src, no_entry_message(entry_name, pre, choice.line)
         )
         warnings += glslang_warnings
         validate(spv)
@@ -121,4 +175,5 @@ def translate(
         sampler_states=dict(plan.states),
         warnings=tuple(dict.fromkeys(warnings)),
         seconds=time.perf_counter() - started,
+        entry_note=choice.note,
     )

@@ -84,6 +84,32 @@ class SamplerDecl:
     line: int
 
 
+@dataclass(frozen=True)
+class Target:
+    """A pass's pixel shader: ``compile ps_x_y ENTRY(args)``."""
+
+    entry: str
+    args: tuple[str, ...]  # the compile arguments as written, bound to uniform parameters
+    line: int  # the compile line
+
+
+@dataclass
+class Technique:
+    name: str
+    line: int
+    targets: list[Target] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class FunctionDef:
+    """Where a function is in the text: its parameter list and its body, by character."""
+
+    name: str
+    params: tuple[int, int]  # the offsets of '(' and ')'
+    body: tuple[int, int]  # the offsets of '{' and just after '}'
+    line: int
+
+
 @dataclass
 class Pre:
     """The preprocessed file and what the blanked-out parts said."""
@@ -92,7 +118,11 @@ class Pre:
     technique_entry: str | None = None
     technique_args: bool = False
     technique_line: int | None = None
+    techniques: list[Technique] = field(default_factory=list)
+    defs: dict[str, FunctionDef] = field(default_factory=dict)
     functions: list[tuple[str, str | None]] = field(default_factory=list)
+    #: parse errors found on the way (they come before anything else is said)
+    errors: list[CompileMessage] = field(default_factory=list)
     samplers: dict[str, SamplerDecl] = field(default_factory=dict)
     defaults: dict[str, tuple[list[str], int]] = field(default_factory=dict)
     semantic_lines: dict[str, int] = field(default_factory=dict)
@@ -106,7 +136,7 @@ class _Scanner:
         self.chars = list(text)
         self.line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
         self.pre = Pre(text=text)
-        self.shader_vars: dict[str, tuple[str, bool]] = {}
+        self.shader_vars: dict[str, Target] = {}
         self.texture_decls: list[tuple[str, str, int, int]] = []  # type, name, start, end
         toks: list[_Tok] = []
         for m in _TOKEN.finditer(text):
@@ -207,7 +237,8 @@ class _Scanner:
             end = self.close(toks, j, "{", "}")
             prev = toks[j - 1].low if j > start else ""
             if head in _TECHNIQUES:
-                self.technique(toks[j + 1 : end], self.line(toks[start].start))
+                name = toks[start + 1].text if start + 1 < j else ""
+                self.technique(name, toks[j + 1 : end], self.line(toks[start].start))
                 self.blank(toks[start].start, toks[end].end)
                 return end + 1
             if prev == "sampler_state" and j - 2 >= start and toks[j - 2].text == "=":
@@ -225,7 +256,23 @@ class _Scanner:
                 return end + 1
             elif not seen_eq and head != "struct":
                 if saw_paren:
-                    self.function(toks[start:j])
+                    self.function(toks[start:j], toks[j].start, toks[end].end)
+                return end + 1
+            elif head == "struct" and not (
+                end + 1 < len(toks)
+                and (toks[end + 1].text == ";" or toks[end + 1].text.isidentifier())
+                and not _starts_declaration(toks, end + 1)
+            ):
+                # '}' with no ';' (nor a declarator): the struct ends here, so the functions and
+                # techniques after it are still found, and the error is the missing ';' at
+                # the brace's line, not "no pixel shader entry point"
+                name = toks[start + 1].text if start + 1 < j else ""
+                self.pre.errors.append(
+                    CompileMessage(
+                        self.line(toks[end].start),
+                        f"';' expected after the closing '}}' of struct {name}".rstrip(),
+                    )
+                )
                 return end + 1
             j = end + 1
         return len(toks)
@@ -240,32 +287,43 @@ class _Scanner:
         self.declaration(toks[k:j], None, False, toks[k].start, toks[min(j, end)].start)
         return j + 1
 
-    def function(self, head: list[_Tok]) -> None:
-        """Record a function's name and return semantic, for choosing the entry point."""
+    def function(self, head: list[_Tok], body_start: int, body_end: int) -> None:
+        """Record a function's name, return semantic and place, for choosing the entry point
+        and binding its uniform parameters."""
         k = next(n for n, t in enumerate(head) if t.text == "(")
         if k == 0:
             return
         close = self.close(head, k, "(", ")")
         tail = head[close + 1 :]
         semantic = norm_semantic(tail[1].text) if len(tail) > 1 and tail[0].text == ":" else None
-        self.pre.functions.append((head[k - 1].text, semantic))
+        name = head[k - 1].text
+        self.pre.functions.append((name, semantic))
+        self.pre.defs[name] = FunctionDef(
+            name,
+            (head[k].start, head[close].start),
+            (body_start, body_end),
+            self.line(head[0].start),
+        )
 
-    def technique(self, body: list[_Tok], line: int) -> None:
-        """The first technique's pixel shader: 'PixelShader = compile ps_x_y NAME(...)'."""
-        if self.pre.technique_line is not None:
-            return
-        self.pre.technique_line = line
+    def technique(self, name: str, body: list[_Tok], line: int) -> None:
+        """Every pass's pixel shader: 'PixelShader = compile ps_x_y NAME(...)'."""
+        tech = Technique(name, line)
+        self.pre.techniques.append(tech)
         for k, t in enumerate(body[:-1]):
             if (t.low == "pixelshader" and body[k + 1].text == "=") or (
                 t.low == "setpixelshader" and body[k + 1].text == "("
             ):
                 target = self.compile_target(body, k + 2)
                 if target:
-                    self.pre.technique_entry, self.pre.technique_args = target
-                    return
+                    tech.targets.append(target)
+        if self.pre.technique_line is None:
+            self.pre.technique_line = line
+            if tech.targets:
+                self.pre.technique_entry = tech.targets[0].entry
+                self.pre.technique_args = bool(tech.targets[0].args)
 
-    def compile_target(self, toks: list[_Tok], k: int) -> tuple[str, bool] | None:
-        """NAME and whether it has arguments, from 'compile P NAME(...)' or a shader variable."""
+    def compile_target(self, toks: list[_Tok], k: int) -> Target | None:
+        """'compile P NAME(args)' (or a shader variable holding one) as a Target."""
         rest = [t for t in toks[k:] if t.text not in _BRACKETS][:1]
         if k + 2 < len(toks) and toks[k].low == "compile":
             name_at = k + 2
@@ -276,10 +334,21 @@ class _Scanner:
         else:
             return None
         name = toks[name_at].text
-        args = False
+        args: list[str] = []
         if name_at + 1 < len(toks) and toks[name_at + 1].text == "(":
-            args = self.close(toks, name_at + 1, "(", ")") > name_at + 2
-        return name, args
+            close = self.close(toks, name_at + 1, "(", ")")
+            current: list[str] = []
+            depth = 0
+            for t in toks[name_at + 2 : close]:
+                if t.text == "," and depth == 0:
+                    args.append("".join(current))
+                    current = []
+                    continue
+                depth += {"(": 1, ")": -1}.get(t.text, 0)
+                current.append(t.text)
+            if current:
+                args.append("".join(current))
+        return Target(name, tuple(args), self.line(toks[k].start))
 
     def states(self, body: list[_Tok]) -> dict[str, str]:
         """'Key = Value;' pairs of a sampler_state block, keys lower-case, Texture's <> dropped."""
@@ -341,6 +410,11 @@ class _Scanner:
         for name, init in names:
             if init:
                 self.pre.defaults[name] = ([t.text for t in init], line)
+
+
+def _starts_declaration(toks: list[_Tok], k: int) -> bool:
+    """toks[k:] begin a new declaration (a type, then a name), not a declarator of a struct."""
+    return k + 1 < len(toks) and toks[k].text.isidentifier() and toks[k + 1].text.isidentifier()
 
 
 def _first_type(toks: list[_Tok]) -> str:
@@ -425,36 +499,169 @@ def preprocess(text: str) -> Pre:
 # --------------------------------------------------------------------------- entry point
 
 
-def no_entry_message(entry: str, pre: Pre) -> CompileMessage:
+def no_entry_message(entry: str, pre: Pre, line: int | None = None) -> CompileMessage:
+    """The entry point is not a function of the file: at the compile line that names it."""
     known = ", ".join(name for name, _ in pre.functions) or "none"
     return CompileMessage(
-        pre.technique_line,
+        line if line is not None else pre.technique_line,
         f"entry point {entry!r} not found (functions in the file: {known}); the pixel shader "
         "is the function of 'PixelShader = compile ps_3_0 NAME()', or main/PS, or --entry NAME",
     )
 
 
-def choose_entry(pre: Pre, entry: str | None, warnings: list[str]) -> str:
-    """SPEC §6: --entry, else the first technique's pixel shader, else main or PS."""
+@dataclass(frozen=True)
+class Choice:
+    """The pixel shader graded, and why: every report says it."""
+
+    entry: str
+    args: tuple[str, ...] = ()
+    line: int | None = None  # the compile line naming it
+    note: str = ""
+
+
+def samplers_used(pre: Pre, name: str, samplers: tuple[str, ...]) -> list[str]:
+    """The exercise's samplers that ``name`` reads, itself or through the functions it calls."""
+    seen: set[str] = set()
+    words: set[str] = set()
+    todo = [name]
+    while todo:
+        fn = pre.defs.get(todo.pop())
+        if fn is None or fn.name in seen:
+            continue
+        seen.add(fn.name)
+        found = set(re.findall(r"[A-Za-z_]\w*", pre.text[fn.body[0] : fn.body[1]]))
+        words |= found
+        todo += [w for w in found if w in pre.defs]
+    return [s for s in samplers if s in words]
+
+
+def choose_entry(pre: Pre, entry: str | None, samplers: tuple[str, ...]) -> Choice:
+    """SPEC §6: --entry; else the techniques' pixel shader that draws the scene (of several,
+    the one that reads most of the exercise's samplers: a depth pass reads none; the first on
+    a tie); else main or PS, or the one function returning a colour."""
     if entry:
-        return entry
-    if pre.technique_entry:
-        if pre.technique_args:
-            warnings.append(
-                f"line {pre.technique_line}: the arguments of "
-                f"'compile ... {pre.technique_entry}(...)' are ignored; its uniform parameters "
-                "are 0 unless they are among the grader's uniforms"
-            )
-        return pre.technique_entry
+        return Choice(entry, note=f"graded the function {entry} (--entry)")
+    first: dict[str, tuple[Technique, Target]] = {}
+    for tech in pre.techniques:
+        for target in tech.targets:
+            first.setdefault(target.entry, (tech, target))
+    if first:
+        used = {e: samplers_used(pre, e, samplers) for e in first}
+        best = max(first, key=lambda e: len(used[e]))  # max keeps the first of equals
+        tech, target = first[best]
+        where = f"technique {tech.name}" if tech.name else "the technique"
+        note = f"graded {best}, the pixel shader of {where}"
+        others = [e for e in first if e != best]
+        if others:
+            reads = ", ".join(used[best]) or "none of the scene's textures"
+            note += f": of the file's pixel shaders it is the one that draws the scene (it samples {reads}"
+            for e in others:
+                what = ", ".join(used[e]) or "none of the scene's textures (a depth pass)"
+                note += f"; {e}, of technique {first[e][0].name}, samples {what}"
+            note += "); --entry NAME grades another"
+        return Choice(best, target.args, target.line, note)
     names = [name for name, _ in pre.functions]
     for candidate in ("main", "PS"):
         if candidate in names:
-            return candidate
+            return Choice(candidate, note=f"graded {candidate} (the file has no technique)")
     coloured = [name for name, semantic in pre.functions if semantic in COLOR_SEMANTICS]
     if len(coloured) == 1:
-        return coloured[0]
+        return Choice(
+            coloured[0],
+            note=f"graded {coloured[0]}, the one function returning a colour (no technique)",
+        )
     raise error(
         "no pixel shader entry point: add a technique with "
         "'PixelShader = compile ps_3_0 NAME();', name the function main or PS, "
         "or give --entry NAME"
     )
+
+
+def bind_arguments(
+    text: str, fn: FunctionDef, args: tuple[str, ...], warnings: list[str], line: int | None
+) -> str:
+    """``compile ps_2_0 PS(true)``: the compile arguments are the values of the function's
+    ``uniform`` parameters, in order (the D3D effect compiler binds them so). Each bound
+    parameter leaves the list and becomes a constant at the top of the body, on the same line,
+    so the student's line numbers stay."""
+    lo, hi = fn.params
+    inner = text[lo + 1 : hi]
+    params: list[tuple[int, int]] = []  # spans in text
+    depth, begin = 0, lo + 1
+    for k, ch in enumerate(inner, start=lo + 1):
+        depth += {"(": 1, ")": -1, "<": 1, ">": -1}.get(ch, 0)
+        if ch == "," and depth == 0:
+            params.append((begin, k))
+            begin = k + 1
+    if inner.strip():
+        params.append((begin, hi))
+    uniform = [(a, b) for a, b in params if re.match(r"\s*uniform\b", text[a:b])]
+    if len(args) > len(uniform):
+        warnings.append(
+            f"line {line}: 'compile ... {fn.name}(...)' has {len(args)} arguments but "
+            f"{fn.name} has {len(uniform)} uniform parameters: the extra ones are ignored"
+        )
+    consts: list[str] = []
+    chars = list(text)
+    for (a, b), value in zip(uniform, args, strict=False):
+        decl = re.sub(r"^\s*uniform\s+", "", text[a:b])
+        decl = re.split(r"[:=]", decl)[0].strip()
+        consts.append(f"const {decl} = {value};")
+        # the parameter and its comma go: the one before it, or after it when it is the first
+        cut_a, cut_b = a, b
+        if (a, b) != params[0]:
+            cut_a = a - 1
+        elif len(params) > 1:
+            cut_b = b + 1
+        for k in range(cut_a, cut_b):
+            if chars[k] != "\n":
+                chars[k] = " "
+    if len(uniform) > len(args):
+        missing = ", ".join(
+            re.split(r"[:=]", text[a:b])[0].split()[-1] for a, b in uniform[len(args) :]
+        )
+        warnings.append(
+            f"line {line}: 'compile ... {fn.name}(...)' gives no value for {missing}: "
+            "it is 0 unless it is one of the grader's uniforms"
+        )
+    if not consts:
+        return text
+    body = fn.body[0]
+    return "".join(chars[: body + 1]) + " " + " ".join(consts) + "".join(chars[body + 1 :])
+
+
+#: Intrinsics glslang translates otherwise than Direct3D defines them, with those definitions
+#: (tests/test_hlsl.py checks each intrinsic the lab's files use against its D3D definition):
+#: lit(n·l, n·h, m) came out as n·h * m instead of pow(n·h, m), so an FX Composer or 3ds Max
+#: style Blinn-Phong was hundreds of times too bright; fmod(x, y) as GLSL's mod, which follows
+#: the sign of y, where D3D's follows x's.
+INTRINSICS = {
+    "lit": (
+        "float4 _sg_lit(float n_l, float n_h, float m) { return float4(1.0, max(n_l, 0.0), "
+        "(n_l < 0.0 || n_h < 0.0) ? 0.0 : pow(n_h, m), 1.0); } "
+    ),
+    "fmod": "".join(
+        f"{t} _sg_fmod({t} x, {t} y) {{ return x - y * trunc(x / y); }} "
+        for t in ("float", "float2", "float3", "float4")
+    ),
+}
+
+
+def rewrite_intrinsics(text: str, pre: Pre) -> str:
+    """Intrinsics glslang gets wrong, routed to their D3D definitions. The helpers go at the
+    start of the first line that is not a preprocessor line, so no line moves."""
+    helpers = ""
+    for name, helper in INTRINSICS.items():
+        if name in pre.defs or not re.search(rf"\b{name}\s*\(", text):
+            continue
+        text = re.sub(rf"\b{name}(\s*\()", rf"_sg_{name}\1", text)
+        helpers += helper
+    if not helpers:
+        return text
+    lines = text.split("\n")
+    for i, line in enumerate(lines):
+        continued = i > 0 and lines[i - 1].rstrip().endswith("\\")
+        if not line.lstrip().startswith("#") and not continued:
+            lines[i] = helpers + line
+            break
+    return "\n".join(lines)

@@ -491,9 +491,31 @@ def _blank_comments(text: str) -> str:
     )
 
 
+#: The D3D9 effect compiler's legacy upper-case types and semantics, as glslang knows them:
+#: RenderMonkey and DirectX SDK samples declare MATRIX and VECTOR globals, and read the
+#: pixel's position through VPOS (SV_Position since Direct3D 10).
+LEGACY = {
+    "MATRIX": "float4x4",
+    "VECTOR": "float4",
+    "FLOAT": "float",
+    "BOOL": "bool",
+    "INT": "int",
+    "DWORD": "uint",
+    "HALF": "half",
+}
+_LEGACY = re.compile(r"\b(" + "|".join(LEGACY) + r")\b")
+_VPOS = re.compile(r"(:\s*)VPOS\b", re.I)
+
+
+def _legacy(text: str) -> str:
+    """Legacy names to today's (case-sensitive: ``Matrix`` is a student's own name)."""
+    text = _LEGACY.sub(lambda m: LEGACY[m.group(1)], text)
+    return _VPOS.sub(lambda m: m.group(1) + "SV_POSITION", text)
+
+
 def preprocess(text: str) -> Pre:
     """What glslang does not take from effect files, blanked in place (lines and columns kept)."""
-    return _Scanner(_unwrap_cbuffers(text)).run()
+    return _Scanner(_unwrap_cbuffers(_legacy(text))).run()
 
 
 # --------------------------------------------------------------------------- entry point

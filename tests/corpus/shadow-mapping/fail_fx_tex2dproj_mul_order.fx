@@ -1,0 +1,81 @@
+// expect: fail
+// fails: shadow_placement
+// note: mul(texScale, lightClipPos): the texture matrix applied in the other order (its transpose): shadows misplaced; the spotlight must still pass
+// Reference solution, exercise 4.2 (shadow mapping), Direct3D 9 effect file: the handout's test.
+// Direct3D conventions: texture v grows downwards, so the light-space lookup is
+//   u = x/w * 0.5 + 0.5,  v = -y/w * 0.5 + 0.5
+// and stored >= viewPosLight.z / xMaxDepth - 0.01 means lit (full light), else ambient only.
+
+float  xMaxDepth;
+float3 lightPos;
+float3 lightDir;
+float  spotCosOuter;
+float  spotCosInner;
+float3 lightColor;
+float  kAmbient;
+float  kDiffuse;
+
+texture diffuseTex;
+sampler2D diffuseMap = sampler_state
+{
+    Texture   = <diffuseTex>;
+    MinFilter = Linear;
+    MagFilter = Linear;
+    MipFilter = Linear;
+    AddressU  = Wrap;
+    AddressV  = Wrap;
+};
+
+texture shadowTex;
+sampler2D shadowMap = sampler_state
+{
+    Texture   = <shadowTex>;
+    MinFilter = Point;
+    MagFilter = Point;
+    MipFilter = None;
+    AddressU  = Clamp;
+    AddressV  = Clamp;
+};
+
+struct PS_INPUT
+{
+    float3 worldPos     : TEXCOORD0;
+    float3 worldNormal  : TEXCOORD1;
+    float2 uv           : TEXCOORD2;
+    float4 lightClipPos : TEXCOORD3;
+    float4 viewPosLight : TEXCOORD4;
+};
+
+float4 PS(PS_INPUT input) : COLOR0
+{
+    float3 n = normalize(input.worldNormal);
+    float3 l = normalize(lightPos - input.worldPos);
+    float3 albedo = tex2D(diffuseMap, input.uv).rgb;
+    float spot = smoothstep(spotCosOuter, spotCosInner,
+                            dot(normalize(input.worldPos - lightPos), lightDir));
+
+    float3 ambient = kAmbient * albedo;
+    float3 diffuse = kDiffuse * max(dot(n, l), 0.0) * spot * albedo * lightColor;
+
+    // light clip space -> [0,1] texture coordinates, Direct3D convention (v downwards)
+    // the texture matrix of the DirectX SDK's ShadowMap sample: clip space -> texture space
+    float4x4 texScale = { 0.5,  0.0, 0.0, 0.0,
+                          0.0, -0.5, 0.0, 0.0,
+                          0.0,  0.0, 1.0, 0.0,
+                          0.5,  0.5, 0.0, 1.0 };
+    float4 shadowTC = mul(texScale, input.lightClipPos);
+    float storedDistance = tex2Dproj(shadowMap, shadowTC).x;
+
+    if (storedDistance >= (input.viewPosLight.z / xMaxDepth - 0.01))
+        return float4(ambient + diffuse, 1.0);   // lit
+    else
+        return float4(ambient, 1.0);             // in shadow: ambient only
+}
+
+technique ShadowMapping
+{
+    pass P0
+    {
+        PixelShader = compile ps_3_0 PS();
+    }
+}

@@ -36,7 +36,8 @@ class Case:
 
 
 def load_case(file: Path, exercise: str) -> Case:
-    h = read_header(file, file.read_text(encoding="utf-8", errors="replace"))
+    text = file.read_text(encoding="utf-8", errors="replace").removeprefix("\ufeff")  # a BOM
+    h = read_header(file, text)
     unknown = set(h) - set(FIELDS)
     if unknown:
         raise ConfigError(f"{file}: header: unknown key {sorted(unknown)[0]!r}")

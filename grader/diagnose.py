@@ -187,10 +187,18 @@ class Diagnoser:
         language: str,
         *,
         tone: ToneCurve | None = None,
+        passed: frozenset[str] = frozenset(),
     ) -> list[Diagnosis]:
+        """``passed``: the checks the student passed. A known mistake fails every check its
+        header lists, so one whose check passed cannot be the student's ("the lighting still
+        uses the vertex normal" beside a passed normal_map), however near its picture."""
         dist = self.distances(prepared, tone)
         d_ref = min(d for n, d in dist.items() if n.startswith("reference:"))
-        usable = [m for m in self.mistakes if not m.language or m.language == language]
+        usable = [
+            m
+            for m in self.mistakes
+            if (not m.language or m.language == language) and not set(m.checks) & passed
+        ]
         found: list[tuple[float, Mistake]] = []
         for m in usable:
             d = dist[m.id]

@@ -279,7 +279,10 @@ class Grader:
             # a known mistake explains checks that fail on their own, not those it left
             # unmeasured (no specular yet is not a wrong view vector)
             own = {c.id for c in results if c.state == "failed"}
-            diagnoses = self.diagnoser().diagnose(prepared, own, sub.language, tone=ev.tone)
+            passed = frozenset(c.id for c in results if c.passed)
+            diagnoses = self.diagnoser().diagnose(
+                prepared, own, sub.language, tone=ev.tone, passed=passed
+            )
             timings["diagnosis"] = time.perf_counter() - t
         shots: tuple[Picture, ...] = ()
         if pictures:

@@ -1,5 +1,5 @@
 // expect: fail
-// fails: finite_output
+// fails-exactly: finite_output
 // note: Phong with pow(dot(r, v), shininess) and no max(): a negative base gives NaN on llvmpipe wherever r.v < 0
 #version 330 core
 

@@ -968,3 +968,41 @@ def test_a_technique_naming_a_missing_function_cites_its_compile_line() -> None:
     msg = err.value.messages[0]
     assert "compile ps_3_0 PSMain()" in src.splitlines()[msg.line - 1], msg.line
     assert "'PSMain' not found" in msg.text, msg.text
+
+
+@needs_tools
+def test_a_color0_input_is_reported_at_its_own_line_not_a_returns() -> None:
+    source = """float3 lightPos;
+
+float4 DepthPS(float2 uv : TEXCOORD4) : COLOR0
+{
+    return float4(uv, 0, 1);
+}
+
+float4 PS(float2 uv : TEXCOORD4,
+          float4 tint : COLOR0) : COLOR0
+{
+    return tint * uv.x;
+}
+technique T { pass P { PixelShader = compile ps_2_0 PS(); } }
+"""
+    with pytest.raises(hlsl.HlslError) as err:
+        hlsl.translate(source, exercise="normal-mapping")
+    msg = err.value.messages[0]
+    assert msg.line == 9 and "COLOR0" in msg.text, (msg.line, msg.text)
+
+
+@needs_tools
+def test_a_clamping_sampler_state_on_a_repeated_texture_is_said() -> None:
+    src = read("grader/data/reference_shaders/shadow_mapping.fx")
+    clamp = src.replace(
+        "    AddressU  = Wrap;\n    AddressV  = Wrap;",
+        "    AddressU  = Clamp;\n    AddressV  = Clamp;",
+        1,
+    )
+    assert clamp != src
+    said = [
+        w for w in hlsl.translate(clamp, exercise="shadow-mapping").warnings if "diffuseMap" in w
+    ]
+    assert said and "address mode to clamp" in said[0] and "Wrap" in said[0], said
+    assert not hlsl.translate(src, exercise="shadow-mapping").warnings

@@ -54,7 +54,7 @@ from grader.hlsl.interface import plan_interface
 from grader.hlsl.messages import CompileMessage, HlslError
 from grader.hlsl.rewrite import rewrite
 from grader.hlsl.sampler_states import AddressMode, FilterMode, SamplerState
-from grader.hlsl.spec import INPUTS, OUTPUT_NAME, SAMPLERS, UNIFORMS
+from grader.hlsl.spec import INPUTS, OUTPUT_NAME, SAMPLERS, TILED, UNIFORMS
 from grader.hlsl.spirv import Module
 from grader.hlsl.tools import (
     TIMEOUT_SECONDS,
@@ -169,8 +169,17 @@ def translate(
         module = Module.parse(spv.read_bytes())
         plan = plan_interface(module, exercise, pre)
         glsl = spirv_cross(module.with_names(plan.names), Path(tmp) / "renamed.spv")
+    out = rewrite(glsl, plan, exercise, pre, warnings)  # fills plan.states
+    for name, state in plan.states.items():
+        if name in TILED[exercise] and state.address != "wrap":
+            warnings.append(
+                f"{name}'s sampler_state sets its address mode to {state.address}, but the "
+                "scene repeats that texture across the floor and walls: there they show its "
+                "edge stretched (as Direct3D would draw them); AddressU/AddressV = Wrap, as in "
+                "the template, repeats it"
+            )
     return Translation(
-        glsl=rewrite(glsl, plan, exercise, pre, warnings),
+        glsl=out,
         entry=entry_name,
         sampler_states=dict(plan.states),
         warnings=tuple(dict.fromkeys(warnings)),

@@ -126,6 +126,7 @@ class Pre:
     samplers: dict[str, SamplerDecl] = field(default_factory=dict)
     defaults: dict[str, tuple[list[str], int]] = field(default_factory=dict)
     semantic_lines: dict[str, int] = field(default_factory=dict)
+    return_semantic_lines: dict[str, int] = field(default_factory=dict)
 
 
 class _Scanner:
@@ -190,7 +191,15 @@ class _Scanner:
                 and re.match(r"[A-Za-z_]", toks[k + 1].text)
             ):
                 semantic = norm_semantic(toks[k + 1].text)
-                self.pre.semantic_lines.setdefault(semantic, self.line(toks[k + 1].start))
+                line = self.line(toks[k + 1].start)
+                # after ')' it is a function's return semantic (an output), else an input's
+                # or a struct member's: a COLOR0 input is not reported at a return's line
+                lines = (
+                    self.pre.return_semantic_lines
+                    if kept and kept[-1].text == ")"
+                    else self.pre.semantic_lines
+                )
+                lines.setdefault(semantic, line)
             kept.append(toks[k])
             k += 1
         return kept

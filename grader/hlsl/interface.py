@@ -120,7 +120,7 @@ def plan_interface(module: Module, exercise: str, pre: Pre) -> Plan:
         hint = " (depth is written with SV_Depth)" if "DEPTH0" in others else ""
         errors.append(
             CompileMessage(
-                pre.semantic_lines.get(others[0]),
+                pre.semantic_lines.get(others[0]) or pre.return_semantic_lines.get(others[0]),
                 "only one float4 : COLOR0 (or SV_Target) output is graded; "
                 f"remove {', '.join(others)}{hint}",
             )
@@ -134,7 +134,10 @@ def plan_interface(module: Module, exercise: str, pre: Pre) -> Plan:
         if declared != "vec4":
             errors.append(
                 CompileMessage(
-                    pre.semantic_lines.get("COLOR0") or pre.semantic_lines.get("SV_TARGET0"),
+                    pre.return_semantic_lines.get("COLOR0")
+                    or pre.return_semantic_lines.get("SV_TARGET0")
+                    or pre.semantic_lines.get("COLOR0")
+                    or pre.semantic_lines.get("SV_TARGET0"),
                     f"the colour output must be float4, not {hlsl_type(declared)}",
                 )
             )

@@ -57,3 +57,10 @@ SAMPLERS: dict[str, tuple[str, ...]] = {
 OUTPUT_NAME = "fragColor"
 COLOR_SEMANTICS = {"COLOR0", "SV_TARGET0"}
 PREFIX = "_sg_"  # every name the translator makes up starts with this
+
+#: Samplers whose texture the scene repeats (uv in world units over the room's floor and
+#: walls): a sampler state that clamps or mirrors changes what the student sees there.
+TILED: dict[str, tuple[str, ...]] = {
+    "normal-mapping": (),
+    "shadow-mapping": ("diffuseMap",),
+}

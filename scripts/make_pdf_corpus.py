@@ -11,55 +11,21 @@ written here before the grader reads them (tests/test_corpus_pdf.py).
 
 from __future__ import annotations
 
-import re
 import sys
 import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-if str(ROOT) not in sys.path:
-    sys.path.insert(0, str(ROOT))
+for folder in (ROOT, ROOT / "tests"):  # the grader, and the PDF makers the tests share
+    if str(folder) not in sys.path:
+        sys.path.insert(0, str(folder))
+
+from pdfmakers import function, scanned, typeset  # noqa: E402
 
 OUT = ROOT / "tests" / "corpus" / "pdf"
 REFS = ROOT / "grader" / "data" / "reference_shaders"
 SM_MISTAKE = ROOT / "tests" / "corpus" / "shadow-mapping" / "fail_huge_bias.frag"
 NM_MISTAKE = ROOT / "examples" / "normal-mapping" / "no_tbn.frag"
-
-
-def function(text: str, name: str) -> str:
-    m = re.search(rf"^\w+\s+{name}\s*\(", text, re.M)
-    assert m, name
-    depth, start = 0, text.index("{", m.start())
-    for k in range(start, len(text)):
-        depth += {"{": 1, "}": -1}.get(text[k], 0)
-        if depth == 0:
-            return text[m.start() : k + 1]
-    raise ValueError(name)
-
-
-def typeset(path: Path, title: str, code: str, *, numbered: bool = False) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.backends.backend_pdf import PdfPages
-
-    if numbered:  # a LaTeX listing: line numbers in the margin
-        code = "\n".join(f"{i:>3} {line}" for i, line in enumerate(code.splitlines(), 1))
-    with PdfPages(path) as pages:
-        fig = plt.figure(figsize=(8.27, 11.69))
-        fig.text(0.05, 0.97, title, fontsize=14, va="top")
-        fig.text(0.05, 0.93, code, family="monospace", fontsize=6, va="top")
-        pages.savefig(fig)
-        plt.close(fig)
-
-
-def scanned(path: Path) -> None:
-    from PIL import Image, ImageDraw
-
-    img = Image.new("RGB", (620, 877), (250, 250, 245))
-    ImageDraw.Draw(img).rectangle((60, 80, 560, 380), outline=(90, 90, 90), width=3)
-    img.save(path, "PDF", resolution=72)
 
 
 def stamp(path: Path, keywords: str) -> None:

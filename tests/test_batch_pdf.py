@@ -6,11 +6,11 @@ PDF backend (text typeset as a word processor would) and Pillow (a scanned page,
 from __future__ import annotations
 
 import json
-import re
 from pathlib import Path
 from typing import Any
 
 import pytest
+from pdfmakers import function, scanned, typeset
 
 from grader import api
 from grader.batch import pdfsource
@@ -22,40 +22,6 @@ REFS = ROOT / "grader" / "data" / "reference_shaders"
 MISTAKE = ROOT / "tests" / "corpus" / "shadow-mapping" / "fail_huge_bias.frag"
 
 pytestmark = pytest.mark.slow
-
-
-def typeset(path: Path, title: str, code: str) -> None:
-    """A PDF as a word processor makes it: the code as text in a monospaced font."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.backends.backend_pdf import PdfPages
-
-    with PdfPages(path) as pages:
-        fig = plt.figure(figsize=(8.27, 11.69))
-        fig.text(0.05, 0.97, title, fontsize=14, va="top")
-        fig.text(0.05, 0.93, code, family="monospace", fontsize=6, va="top")
-        pages.savefig(fig)
-        plt.close(fig)
-
-
-def scanned(path: Path) -> None:
-    from PIL import Image
-
-    Image.new("RGB", (600, 800), (250, 250, 245)).save(path, "PDF")
-
-
-def function(text: str, name: str) -> str:
-    """The text of one function, as a student pastes it into a report."""
-    m = re.search(rf"^\w+\s+{name}\s*\(", text, re.M)
-    assert m, name
-    depth, start = 0, text.index("{", m.start())
-    for k in range(start, len(text)):
-        depth += {"{": 1, "}": -1}.get(text[k], 0)
-        if depth == 0:
-            return text[m.start() : k + 1]
-    raise AssertionError(f"{name} has no end")
 
 
 @pytest.fixture(scope="module")

@@ -54,6 +54,32 @@ def _settings() -> dict[str, Any]:
     return out
 
 
+#: The HTML report's copy: the rows only (the caption is the page's text), at this scale, as
+#: WebP: about 35 KB in the page, where the full PNG was 180 KB (a report stays under 150 KB).
+REPORT_SCALE, REPORT_QUALITY = 0.55, 70
+
+
+def report_picture() -> bytes | None:
+    """The picture as the HTML report of a shadow-mapping check shows it (see cached_picture)."""
+    import io
+
+    from PIL import Image
+
+    png = cached_picture()
+    if png is None:
+        return None
+    with Image.open(io.BytesIO(png)) as im:
+        height = _rows_height(len(ROWS), _settings()["picture"])
+        rows = im.convert("RGB").crop((0, 0, im.width, height))
+        small = rows.resize(
+            (round(rows.width * REPORT_SCALE), round(rows.height * REPORT_SCALE)),
+            Image.Resampling.LANCZOS,
+        )
+        out = io.BytesIO()
+        small.save(out, "WEBP", quality=REPORT_QUALITY)
+    return out.getvalue()
+
+
 def cached_picture() -> bytes | None:
     """The reference's picture as PNG, made once per machine and grader version (the HTML
     report of a shadow-mapping check shows it); None where this install has no explore data
@@ -115,6 +141,13 @@ def shadow_edges_child(*, shader: str | None) -> dict[str, Any]:
     return {"png": base64.b64encode(png).decode("ascii")}
 
 
+GAP, LABEL_H, TOP = 6, 22, 26
+
+
+def _rows_height(rows: int, px: int) -> int:
+    return TOP + rows * (LABEL_H + px + GAP)
+
+
 def _sheet(tiles: list[list[Any]], sizes: list[int], px: int) -> Any:
     """The rows of renders with their labels, and the caption, as one float image."""
     import numpy as np
@@ -122,7 +155,7 @@ def _sheet(tiles: list[list[Any]], sizes: list[int], px: int) -> Any:
 
     font_file = str(paths.DATA / "fonts" / "DejaVuSans.ttf")
     font, bold = ImageFont.truetype(font_file, 13), ImageFont.truetype(font_file, 14)
-    gap, label_h, top = 6, 22, 26
+    gap, label_h, top = GAP, LABEL_H, TOP
     width = len(sizes) * (px + gap) + gap
     caption_lines = _wrap(CAPTION, font, width - 2 * gap)
     height = top + len(tiles) * (label_h + px + gap) + 18 * len(caption_lines) + 2 * gap

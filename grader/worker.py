@@ -174,9 +174,9 @@ def grade_and_write(
         if explain and getattr(grader, "exercise", "") == "shadow-mapping":
             from grader import explore
 
-            png = explore.cached_picture()
-            if png is not None:
-                extra = {"title": explore.TITLE, "png": png, "caption": explore.CAPTION}
+            picture = explore.report_picture()
+            if picture is not None:
+                extra = {"title": explore.TITLE, "png": picture, "caption": explore.CAPTION}
         html_writer.write(html, report, [p.as_dict() for p in graded.pictures], extra)
     return report
 

@@ -75,7 +75,8 @@ def test_batch_survives_hang_crash_and_bad_reports(
     assert "killed by SIGSEGV" in by_name["Kruno Crash"]["message"], by_name["Kruno Crash"]
     assert "2 times" in by_name["Kruno Crash"]["message"]
     assert "bad report" in by_name["Bora Bad"]["message"], by_name["Bora Bad"]["message"]
-    assert "found: report.pdf" in by_name["Šime Žić"]["message"]
+    # a PDF is read for the shader in it (test_batch_pdf.py); this one is no PDF at all
+    assert "report.pdf cannot be read as a PDF" in by_name["Šime Žić"]["message"]
     hang = by_name["Hana Hang"]["message"]
     assert "no answer after 6 s on the clock" in hang and "limit of 2 s of CPU time" in hang, hang
     assert by_name["Ivan Đurić"]["submission"] == (

@@ -226,7 +226,8 @@ def test_html_report_is_written(tmp_path: Path) -> None:
     text = out.read_text()
     assert report["status"] == "graded"
     shown = pictures.SHOWN
-    assert text.count("data:image/webp;base64,") == 3 * shown, "reference, student, difference"
+    # reference, student, difference per pose; and why shadow edges look jagged (explore)
+    assert text.count("data:image/webp;base64,") == 3 * shown + 1, text.count("data:image/webp")
     assert len(text.encode()) <= 150_000, f"the report is {len(text.encode())} bytes"
     for c in report["checks"]:
         assert c["id"] in text

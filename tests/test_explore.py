@@ -70,4 +70,6 @@ def test_a_shadow_mapping_checks_html_report_explains_the_edges(tmp_path: Path) 
         page = html.read_text(encoding="utf-8")
         assert ("<h2 id=explain-h>Why shadow edges look jagged</h2>" in page) == shown, name
         if shown:
-            assert explore.CAPTION in page and page.count("data:image/png;base64,") == 1
+            assert explore.CAPTION in page, "the caption is the page's text"
+            assert page.count("data:image/webp;base64,") == 3 * 3 + 1, "3 poses x 3, and it"
+            assert len(page.encode()) <= 150_000, f"the report is {len(page.encode())} bytes"

@@ -50,7 +50,7 @@ test: setup
 	$(BIN)/ruff check grader tests scripts benchmarks
 	$(BIN)/ruff format --check grader tests scripts benchmarks
 	$(BIN)/mypy
-	$(BIN)/pytest -q
+	$(BIN)/pytest -q -n auto  # one test process per core (pytest-xdist): 5.7 min instead of 9 here
 
 bench: setup
 	$(BIN)/python benchmarks/bench_render.py

@@ -119,3 +119,44 @@ def test_a_title_that_names_the_function_is_not_its_head() -> None:
     text = "Promijenjeni main()\nvoid main() {\n    c = vec4(1.0);\n}\nKraj."
     got = pdfsource.spliced_snippet(text, template=template, entry="main")
     assert got == "#version 330 core\nout vec4 c;\nvoid main() {\n    c = vec4(1.0);\n}\n", got
+
+
+def _bomb(expanded: int) -> bytes:
+    """A one-page PDF whose content stream inflates to ``expanded`` bytes."""
+    import zlib
+
+    stream = zlib.compress(b"0 0 m " * (expanded // 6), 9)
+    objs = [
+        b"<< /Type /Catalog /Pages 2 0 R >>",
+        b"<< /Type /Pages /Kids [3 0 R] /Count 1 >>",
+        b"<< /Type /Page /Parent 2 0 R /MediaBox [0 0 612 792] /Contents 4 0 R >>",
+        b"<< /Length %d /Filter /FlateDecode >>\nstream\n" % len(stream) + stream + b"\nendstream",
+    ]
+    out, offsets = b"%PDF-1.4\n", []
+    for i, obj in enumerate(objs, 1):
+        offsets.append(len(out))
+        out += b"%d 0 obj\n" % i + obj + b"\nendobj\n"
+    xref = len(out)
+    out += b"xref\n0 %d\n0000000000 65535 f \n" % (len(objs) + 1)
+    out += b"".join(b"%010d 00000 n \n" % o for o in offsets)
+    return out + b"trailer\n<< /Size %d /Root 1 0 R >>\nstartxref\n%d\n%%%%EOF\n" % (
+        len(objs) + 1,
+        xref,
+    )
+
+
+def test_a_pdf_bomb_is_read_apart_and_bounded() -> None:
+    found, _, why = pdfsource.read_pdf_isolated(
+        _bomb(150_000_000), file="b.pdf", student="", exercise="shadow-mapping",
+        templates=[("void main() {}\n", "main")],
+    )  # fmt: skip
+    assert found == [] and why, why
+
+
+def test_a_pdf_that_reads_too_long_is_not_graded(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(pdfsource, "READ_SECONDS", 0.001)
+    data = (ROOT / "tests" / "corpus" / "pdf" / "wordprocessor_whole_pass.pdf").read_bytes()
+    found, facts, why = pdfsource.read_pdf_isolated(
+        data, file="x.pdf", student="", exercise="shadow-mapping", templates=[("", "main")]
+    )
+    assert found == [] and facts is None and "took longer than" in why, why

@@ -59,6 +59,80 @@ class PdfFacts:
         return tuple(out)
 
 
+#: A PDF is read in a child process within this many seconds and this much memory: a crafted
+#: file (nested objects, a compressed stream that expands to gigabytes) costs one student's
+#: "needs a person", never the batch.
+READ_SECONDS = 30.0
+READ_MEMORY = 1 << 30
+
+
+def read_pdf_isolated(
+    data: bytes, *, file: str, student: str, exercise: str, templates: list[tuple[str, str]]
+) -> tuple[list[Found], PdfFacts | None, str]:
+    """``read_pdf`` in a one-shot worker, bounded in time and memory; with each template in
+    turn (the GLSL one's main, the effect's pixel shader) until one finds a shader."""
+    import base64
+
+    from grader import worker
+
+    try:
+        answer = worker.run_in_child(
+            read_pdf_child,
+            {
+                "data_b64": base64.b64encode(data).decode("ascii"),
+                "file": file,
+                "student": student,
+                "exercise": exercise,
+                "templates": [list(t) for t in templates],
+            },
+            timeout=READ_SECONDS,
+        )
+    except worker.ChildTimeout:
+        return [], None, f"took longer than {READ_SECONDS:g} s to read as a PDF: not graded"
+    except worker.ChildFailed:
+        return [], None, "cannot be read as a PDF (reading it failed: damaged, or too large)"
+    found = [
+        Found(f["name"], base64.b64decode(f["data_b64"]), f["how"], f["note"])
+        for f in answer["found"]
+    ]
+    facts = PdfFacts(**answer["facts"]) if answer["facts"] else None
+    return found, facts, str(answer["why"])
+
+
+def read_pdf_child(
+    *, data_b64: str, file: str, student: str, exercise: str, templates: list[list[str]]
+) -> dict[str, object]:
+    """In the worker: ``read_pdf`` with the memory bounded, as JSON."""
+    import base64
+    import dataclasses
+    import resource
+
+    resource.setrlimit(resource.RLIMIT_AS, (READ_MEMORY, READ_MEMORY))
+    data = base64.b64decode(data_b64)
+    found: list[Found] = []
+    facts: PdfFacts | None = None
+    why = ""
+    for template, entry in templates:
+        found, facts, why = read_pdf(
+            data, file=file, student=student, exercise=exercise, template=template, entry=entry
+        )
+        if found or facts is None:
+            break
+    return {
+        "found": [
+            {
+                "name": f.name,
+                "data_b64": base64.b64encode(f.data).decode("ascii"),
+                "how": f.how,
+                "note": f.note,
+            }
+            for f in found
+        ],
+        "facts": dataclasses.asdict(facts) if facts else None,
+        "why": why,
+    }
+
+
 def expected_file_name(student: str) -> str | None:
     from grader.errors import UsageError
     from grader.labreport import report_file_name

@@ -218,15 +218,9 @@ def _from_pdf(
         return [], f"was not read: {exc}", ()
     if len(data) > pdfsource.MAX_PDF_BYTES:
         return [], "is larger than the PDF limit", ()
-    found: list[pdfsource.Found] = []
-    facts = None
-    why = ""
-    for template, entry in _templates(exercise):
-        found, facts, why = pdfsource.read_pdf(
-            data, file=f.path, student=student, exercise=exercise, template=template, entry=entry
-        )
-        if found:
-            break
+    found, facts, why = pdfsource.read_pdf_isolated(
+        data, file=f.path, student=student, exercise=exercise, templates=_templates(exercise)
+    )
     said = facts.notes(PurePosixPath(f.path).name) if facts else ()
     return found, why, said
 

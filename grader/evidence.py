@@ -272,7 +272,6 @@ def collect(grader: Any) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
     for name in reference_files(grader.exercise):
         for pose, (img, _) in pictures._reference(name).items():
             arrays[f"pic|{name}|{pose}"] = img.astype(HALF)
-    pair_ids = set(diag.names)  # a pair whose two changes do not build together has none
     meta = {
         "mistakes": [
             {
@@ -286,7 +285,9 @@ def collect(grader: Any) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
             }
             for m in grader.mistakes
         ],
-        "pairs": [[p.first.id, p.second.id] for p in diag.pairs if f"pair:{p.id}" in pair_ids],
+        # every pair that combines (one that does not build has no renders in the stack, and
+        # the diagnoser skips it, as live): which two mistakes can be made at once
+        "pairs": [[p.first.id, p.second.id] for p in diag.pairs],
         "diagnosis_names": list(diag.names),
     }
     return arrays, meta

@@ -202,6 +202,11 @@ class Store:
             if k.startswith(prefix)
         }
 
+    def explore_picture(self) -> bytes | None:
+        """`explore shadow-edges`' picture of the reference, made with the evidence."""
+        stored = self.arrays().get("explore|shadow-edges")
+        return stored.tobytes() if stored is not None else None
+
     def describe(self, live: dict[str, str]) -> dict[str, Any]:
         """What a report says about the comparison: stored evidence, by which renderer."""
         made = self.manifest.renderer.get("renderer", "?")
@@ -272,6 +277,12 @@ def collect(grader: Any) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
     for name in reference_files(grader.exercise):
         for pose, (img, _) in pictures._reference(name).items():
             arrays[f"pic|{name}|{pose}"] = img.astype(HALF)
+    if grader.exercise == "shadow-mapping":  # why shadow edges look jagged, as a picture
+        from grader import explore
+
+        png = explore.cached_picture()
+        if png is not None:
+            arrays["explore|shadow-edges"] = np.frombuffer(png, dtype=np.uint8)
     meta = {
         "mistakes": [
             {

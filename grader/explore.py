@@ -84,10 +84,15 @@ def cached_picture() -> bytes | None:
     """The reference's picture as PNG, made once per machine and grader version (the HTML
     report of a shadow-mapping check shows it); None where this install has no explore data
     or no reference (a student kit). Student-independent: never charged to a submission."""
-    from grader import digest, limits
+    from grader import digest, evidence, limits
     from grader.references import reference_files
 
-    if not (paths.DATA / FOLDER).is_dir() or "lab" not in reference_files("shadow-mapping"):
+    store = evidence.open_store("shadow-mapping")
+    if store is not None:  # a kit: the picture was made with the evidence
+        return store.explore_picture()
+    if not (paths.DATA / FOLDER / "shadow_pcf.frag").is_file() or "lab" not in reference_files(
+        "shadow-mapping"
+    ):
         return None
     key = digest.grading_key(digest.source_digest(), digest.data_digest("shadow-mapping"))
     cache = paths.cache_dir() / f"explore-shadow-edges-{key}.png"
@@ -191,11 +196,23 @@ def _wrap(text: str, font: Any, width: int) -> list[str]:
 
 def shadow_edges(*, out: Path, shader: Path | None = None, timeout: float = 300.0) -> Path:
     """Write the picture to ``out`` (PNG)."""
-    from grader import worker
+    from grader import evidence, worker
     from grader.api import read_submission
     from grader.references import reference_files
     from grader.submission import SubmissionError
 
+    if evidence.open_store("shadow-mapping") is not None:
+        if shader is not None:
+            raise UsageError(
+                "a student kit holds the reference's picture only (the PCF and texel rows need "
+                "files a kit does not have): run it without --shader"
+            )
+        png = cached_picture()
+        if png is None:
+            raise UsageError("this student kit was built without the shadow-edge picture")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_bytes(png)
+        return out
     text = None
     if shader is not None:
         try:
@@ -207,8 +224,8 @@ def shadow_edges(*, out: Path, shader: Path | None = None, timeout: float = 300.
         text = sub.text
     elif "lab" not in reference_files("shadow-mapping"):
         raise UsageError("this install has no reference shader (a student kit): give --shader FILE")
-    if not (paths.DATA / FOLDER).is_dir():
-        raise UsageError("this install has no explore data (a student kit)")
+    if not (paths.DATA / FOLDER / "shadow_pcf.frag").is_file():
+        raise UsageError("this install has no explore shaders")
     try:
         answer = worker.run_in_child(shadow_edges_child, {"shader": text}, timeout=timeout)
     except worker.ChildTimeout:

@@ -120,8 +120,10 @@ def _ignore(folder: str, names: list[str]) -> set[str]:
     """What of the package stays out of a kit: the solutions and what Python makes."""
     here = Path(folder)
     out = {n for n in names if n == "__pycache__" or n.endswith(".pyc")}
-    if here.name == "data":  # explore/ holds the reference with PCF added
-        out |= {"reference_shaders", evidence.FOLDER, "explore"}
+    if here.name == "data":
+        out |= {"reference_shaders", evidence.FOLDER}
+    if here.name == "explore":  # its shaders are the reference with PCF added, or its lookup
+        out |= {n for n in names if n.endswith(".frag")}
     if here.parent.name == "scenes":
         out |= {"mistakes"}
     return out

@@ -224,3 +224,33 @@ def test_another_renderer_is_told_its_verdicts_are_advisory(kit_folder: Path) ->
     assert same["same_renderer"] and "advisory" not in same["text"], same
     assert not other["same_renderer"] and "advisory" in other["text"], other
     assert "docker run" in other["text"] and "NVIDIA H100" in other["text"], other["text"]
+
+
+def test_the_kit_explains_jagged_shadow_edges(installed: Path, tmp_path: Path) -> None:
+    """The kit holds no PCF or texel shader, but the reference's picture, made with the evidence:
+    `explore` writes it, and a shadow-mapping report ends with it."""
+    proc = run(
+        installed / "shader-grader",
+        "explore",
+        "shadow-edges",
+        "--out",
+        tmp_path / "e.png",
+        cwd=tmp_path,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert (tmp_path / "e.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    shader = tmp_path / "s.frag"
+    shutil.copy(ROOT / "grader" / "data" / "student_templates" / "shadow_mapping.frag", shader)
+    proc = run(
+        installed / "shader-grader",
+        "explore",
+        "shadow-edges",
+        "--shader",
+        shader,
+        "--out",
+        tmp_path / "x.png",
+        cwd=tmp_path,
+    )
+    assert proc.returncode == 2 and "without --shader" in proc.stderr, proc.stderr
+    run(installed / "shader-grader", "check", shader, "--html", tmp_path / "r.html", cwd=tmp_path)
+    assert "Why shadow edges look jagged" in (tmp_path / "r.html").read_text(encoding="utf-8")

@@ -149,7 +149,7 @@ def _render_in_child(
     return dict(answer)
 
 
-TEMPLATE_LANGUAGES = {"glsl": ".frag", "hlsl": ".fx"}
+TEMPLATE_LANGUAGES = ("glsl", "hlsl")
 
 
 def template(
@@ -165,7 +165,9 @@ def template(
         )
     if language not in TEMPLATE_LANGUAGES:
         raise UsageError(f"unknown language {language!r}; choose glsl or hlsl")
-    source = paths.TEMPLATES / f"{exercise.replace('-', '_')}{TEMPLATE_LANGUAGES[language]}"
+    from grader.references import template_file
+
+    source = template_file(exercise, language)
     target = out if out is not None else Path(source.name)
     if target.is_dir():
         target = target / source.name
@@ -289,7 +291,6 @@ def _render_child(
     scene: str = "scene",
     textures: dict[str, str] | None = None,
 ) -> dict[str, Any]:
-    import hashlib
     import tempfile
     import time
 
@@ -300,9 +301,7 @@ def _render_child(
     from grader.shaders import CompileFailure, parse_driver_log
 
     start = time.perf_counter()
-    sub = Submission(
-        name=name, text=text, language=language, sha256=hashlib.sha256(text.encode()).hexdigest()
-    )
+    sub = load(data=text.encode("utf-8"), name=name, language=language)
     ctx = gl.shared_context()
     folder = Path(out)
     stem = Path(name).stem + ("" if scene == "scene" else f"_{scene}")

@@ -322,9 +322,9 @@ class Grader:
     def _template_tokens(self, language: str) -> list[str]:
         from grader.references import template_file
 
-        path = template_file(self.exercise)
-        if language == "hlsl":
-            path = next(iter(sorted(path.parent.glob(f"{path.stem}.fx"))), path)
+        path = template_file(self.exercise, language)
+        if not path.is_file():  # no effect-file template: the GLSL one
+            path = template_file(self.exercise)
         return _tokens(path.read_text(encoding="utf-8"))
 
     def _like_template(self, student: RenderSet, fixed: Fixed) -> bool:

@@ -18,6 +18,7 @@ evidence was not made for.
 from __future__ import annotations
 
 import datetime
+import functools
 import hashlib
 import json
 import lzma
@@ -246,8 +247,11 @@ class Store:
             raise UsageError("this kit holds the references' renders for every pose only")
 
 
+@functools.cache
 def open_store(exercise: str) -> Store | None:
-    """The installed kit's evidence for ``exercise``; None where the grader is not a kit."""
+    """The installed kit's evidence for ``exercise``; None where the grader is not a kit. One
+    Store per process: its arrays are unpacked and read once (the grader and the report's
+    explore picture share them)."""
     root = folder()
     if not (root / MANIFEST).is_file():
         return None

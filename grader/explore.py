@@ -130,18 +130,15 @@ def shadow_edges_child(*, shader: str | None) -> dict[str, Any]:
     folder = paths.DATA / FOLDER
     first = shader if shader is not None else reference_files("shadow-mapping")["lab"].read_text()
     sources = [first, *((folder / f).read_text(encoding="utf-8") for _, f in ROWS[1:] if f)]
-    tiles: list[list[Any]] = []
-    for text in sources:
-        row = []
-        for size in cfg["sizes"]:
-            light = dataclasses.replace(scene.light, shadow_map_size=size)
-            r = Renderer(ctx, dataclasses.replace(scene, light=light), size=cfg["picture"])
-            try:
-                prog = r.program(text)
-                row.append(np.clip(r.render(prog, pose)[..., :3], 0.0, 1.0))
-            finally:
-                r.release()
-        tiles.append(row)
+    tiles: list[list[Any]] = [[] for _ in sources]
+    for size in cfg["sizes"]:  # one renderer (and depth map) per size serves every row
+        light = dataclasses.replace(scene.light, shadow_map_size=size)
+        r = Renderer(ctx, dataclasses.replace(scene, light=light), size=cfg["picture"])
+        try:
+            for row, text in zip(tiles, sources, strict=True):
+                row.append(np.clip(r.render(r.program(text), pose)[..., :3], 0.0, 1.0))
+        finally:
+            r.release()
     png = images.to_png_bytes(_sheet(tiles, cfg["sizes"], cfg["picture"]))
     return {"png": base64.b64encode(png).decode("ascii")}
 

@@ -82,7 +82,6 @@ def report_file_name(student: str) -> str:
 def collect_child(*, text: str, name: str, language: str, exercise: str) -> dict[str, Any]:
     """In a one-shot worker: grade the shader, and render the template and the shader at the
     poses where the reference differs most from the template (PNG, base64)."""
-    import hashlib
 
     import numpy as np
 
@@ -93,11 +92,9 @@ def collect_child(*, text: str, name: str, language: str, exercise: str) -> dict
     from grader.render import Renderer, ShaderBuildError
     from grader.settings import PICTURE_SIZE, Settings
     from grader.shaders import CompileFailure
-    from grader.submission import Submission
+    from grader.submission import load
 
-    sub = Submission(
-        name=name, text=text, language=language, sha256=hashlib.sha256(text.encode()).hexdigest()
-    )
+    sub = load(data=text.encode("utf-8"), name=name, language=language)
     grader = Grader(Settings(exercise=exercise))
     report = grader.grade(source=text.encode("utf-8"), submission=name).report
     fixed = grader.fixed()
@@ -164,12 +161,12 @@ class Part:
 def collect(path: Path, exercise: str, *, timeout: float = 180.0) -> Part:
     """Grade and picture one of the student's files (in a one-shot worker)."""
     from grader import worker
-    from grader.api import read_submission
     from grader.references import template_file
-    from grader.submission import SubmissionError
+    from grader.submission import SubmissionError, load, read_bytes
 
     try:
-        sub = read_submission(path)
+        source = read_bytes(path)  # attached to the PDF as handed in
+        sub = load(data=source, name=path.name)
     except SubmissionError as exc:
         raise UsageError(f"{path}: {exc}") from None
     try:
@@ -182,16 +179,13 @@ def collect(path: Path, exercise: str, *, timeout: float = 180.0) -> Part:
         raise UsageError(f"{path}: rendering took longer than {timeout:.0f} s") from None
     except worker.ChildFailed as exc:
         raise GraderError(f"{path}: the report's renders failed: {exc}") from exc
-    tpl = template_file(exercise)
-    if sub.language == "hlsl":
-        tpl = tpl.with_suffix(".fx")
     return Part(
         exercise=exercise,
         file=path,
-        source=path.read_bytes(),
+        source=source,
         text=sub.text,
         language=sub.language,
-        template=tpl.read_text(encoding="utf-8"),
+        template=template_file(exercise, sub.language).read_text(encoding="utf-8"),
         report=Report.from_json(answer["report"]),
         shots=tuple(
             Shot(

@@ -86,10 +86,6 @@ def from_photo(
     return encode_normals(n)
 
 
-def decode(rgb: npt.NDArray[np.uint8]) -> Array:
-    return np.asarray(rgb[..., :3], dtype=np.float64) / 255.0 * 2.0 - 1.0
-
-
 @dataclass(frozen=True)
 class Finding:
     id: str
@@ -116,7 +112,9 @@ def check(
     normal_rgb: npt.NDArray[np.uint8], *, photo: Array | None = None, expect: str = "opengl"
 ) -> list[Finding]:
     """What makes a normal map right, each with a number, a threshold and a hint."""
-    n = decode(normal_rgb)
+    from grader.assets import decode_normals
+
+    n = decode_normals(np.ascontiguousarray(normal_rgb[..., :3])).astype(np.float64)
     length = np.linalg.norm(n, axis=-1)
     length_error = float(np.mean(np.abs(length - 1.0)))
     below = float(np.mean(n[..., 2] <= 0.0))

@@ -52,8 +52,10 @@ def reading_source(text: str, reading: str, *, file: Path) -> str:
     return "\n".join(out) + "\n"
 
 
-def template_file(exercise: str) -> Path:
-    return paths.TEMPLATES / f"{exercise.replace('-', '_')}.frag"
+def template_file(exercise: str, language: str = "glsl") -> Path:
+    """The exercise's template: the GLSL fragment shader, or for HLSL the lab's effect file."""
+    suffix = ".fx" if language == "hlsl" else ".frag"
+    return paths.TEMPLATES / f"{exercise.replace('-', '_')}{suffix}"
 
 
 def render_set(

@@ -67,13 +67,10 @@ def run_checks(ev: Evidence, rubric: Rubric, *, language: str = "glsl") -> tuple
                 metrics=m.metrics,
             )
         )
-    nan = measures.get("finite_output")
-    if nan is not None and nan.metrics.get("canonical_bad_renders"):
-        # NaN in the renders every check measures: their failures are the NaN's, one finding
+    blockers = tuple(cid for cid, m in measures.items() if m.blocks_others)
+    if blockers:  # their failure explains the others' (NaN in every check's renders)
         measures = {
-            cid: m
-            if cid in ("compiles", "finite_output")
-            else dataclasses.replace(m, needs=(*m.needs, "finite_output"))
+            cid: dataclasses.replace(m, needs=(*m.needs, *(b for b in blockers if b != cid)))
             for cid, m in measures.items()
         }
     return _not_measured(tuple(out), measures, language)

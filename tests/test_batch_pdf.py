@@ -103,9 +103,8 @@ def test_a_pdf_without_code_needs_a_person(graded: dict[str, Any]) -> None:
 
 def test_a_damaged_pdf_is_no_shader_not_a_crash() -> None:
     found, facts, why = pdfsource.read_pdf(
-        b"%PDF-1.4\n garbage", file="x.pdf", student="", exercise="shadow-mapping",
-        template="", entry="main",
-    )  # fmt: skip
+        b"%PDF-1.4\n garbage", file="x.pdf", student="", templates=[("", "main")]
+    )
     assert found == [] and facts is None and "cannot be read as a PDF" in why, why
 
 
@@ -147,7 +146,7 @@ def _bomb(expanded: int) -> bytes:
 
 def test_a_pdf_bomb_is_read_apart_and_bounded() -> None:
     found, _, why = pdfsource.read_pdf_isolated(
-        _bomb(150_000_000), file="b.pdf", student="", exercise="shadow-mapping",
+        _bomb(150_000_000), file="b.pdf", student="",
         templates=[("void main() {}\n", "main")],
     )  # fmt: skip
     assert found == [] and why, why
@@ -157,6 +156,6 @@ def test_a_pdf_that_reads_too_long_is_not_graded(monkeypatch: pytest.MonkeyPatch
     monkeypatch.setattr(pdfsource, "READ_SECONDS", 0.001)
     data = (ROOT / "tests" / "corpus" / "pdf" / "wordprocessor_whole_pass.pdf").read_bytes()
     found, facts, why = pdfsource.read_pdf_isolated(
-        data, file="x.pdf", student="", exercise="shadow-mapping", templates=[("", "main")]
+        data, file="x.pdf", student="", templates=[("", "main")]
     )
     assert found == [] and facts is None and "took longer than" in why, why

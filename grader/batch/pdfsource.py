@@ -67,10 +67,9 @@ READ_MEMORY = 1 << 30
 
 
 def read_pdf_isolated(
-    data: bytes, *, file: str, student: str, exercise: str, templates: list[tuple[str, str]]
+    data: bytes, *, file: str, student: str, templates: list[tuple[str, str]]
 ) -> tuple[list[Found], PdfFacts | None, str]:
-    """``read_pdf`` in a one-shot worker, bounded in time and memory; with each template in
-    turn (the GLSL one's main, the effect's pixel shader) until one finds a shader."""
+    """``read_pdf`` in a one-shot worker, bounded in time and memory."""
     import base64
 
     from grader import worker
@@ -82,7 +81,6 @@ def read_pdf_isolated(
                 "data_b64": base64.b64encode(data).decode("ascii"),
                 "file": file,
                 "student": student,
-                "exercise": exercise,
                 "templates": [list(t) for t in templates],
             },
             timeout=READ_SECONDS,
@@ -100,7 +98,7 @@ def read_pdf_isolated(
 
 
 def read_pdf_child(
-    *, data_b64: str, file: str, student: str, exercise: str, templates: list[list[str]]
+    *, data_b64: str, file: str, student: str, templates: list[list[str]]
 ) -> dict[str, object]:
     """In the worker: ``read_pdf`` with the memory bounded, as JSON."""
     import base64
@@ -108,16 +106,12 @@ def read_pdf_child(
     import resource
 
     resource.setrlimit(resource.RLIMIT_AS, (READ_MEMORY, READ_MEMORY))
-    data = base64.b64decode(data_b64)
-    found: list[Found] = []
-    facts: PdfFacts | None = None
-    why = ""
-    for template, entry in templates:
-        found, facts, why = read_pdf(
-            data, file=file, student=student, exercise=exercise, template=template, entry=entry
-        )
-        if found or facts is None:
-            break
+    found, facts, why = read_pdf(
+        base64.b64decode(data_b64),
+        file=file,
+        student=student,
+        templates=[(t, e) for t, e in templates],
+    )
     return {
         "found": [
             {
@@ -144,10 +138,11 @@ def expected_file_name(student: str) -> str | None:
 
 
 def read_pdf(
-    data: bytes, *, file: str, student: str, exercise: str, template: str, entry: str
+    data: bytes, *, file: str, student: str, templates: list[tuple[str, str]]
 ) -> tuple[list[Found], PdfFacts | None, str]:
     """The shaders found in a PDF, what the PDF says of the handout's rules, and why nothing
-    was found (empty when something was)."""
+    was found (empty when something was). The PDF is parsed once; a snippet is tried against
+    each (template, function) in turn: the GLSL template's main, the effect's pixel shader."""
     try:
         import logging
 
@@ -179,13 +174,14 @@ def read_pdf(
             facts,
             "",
         )
-    snippet = spliced_snippet(text, template=template, entry=entry)
-    if snippet:
-        note = (
-            f"the PDF {stem} holds only the function {entry}(); it was put into the template "
-            "in place of the template's own and graded so"
-        )
-        return [Found(stem, snippet.encode(), "snippet", note)], facts, ""
+    for template, entry in templates:
+        snippet = spliced_snippet(text, template=template, entry=entry)
+        if snippet:
+            note = (
+                f"the PDF {stem} holds only the function {entry}(); it was put into the "
+                "template in place of the template's own and graded so"
+            )
+            return [Found(stem, snippet.encode(), "snippet", note)], facts, ""
     why = f"the PDF {stem} ({len(pages)} pages) holds no shader code, as text or attached"
     return [], facts, why
 

@@ -8,6 +8,7 @@ several different files score the same the pick is reported as ambiguous, for a 
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import re
 from dataclasses import dataclass, field
@@ -219,20 +220,21 @@ def _from_pdf(
     if len(data) > pdfsource.MAX_PDF_BYTES:
         return [], "is larger than the PDF limit", ()
     found, facts, why = pdfsource.read_pdf_isolated(
-        data, file=f.path, student=student, exercise=exercise, templates=_templates(exercise)
+        data, file=f.path, student=student, templates=_templates(exercise)
     )
     said = facts.notes(PurePosixPath(f.path).name) if facts else ()
     return found, why, said
 
 
+@functools.cache
 def _templates(exercise: str) -> list[tuple[str, str]]:
-    """The exercise's templates with the function a snippet replaces: main, the effect's PS."""
+    """The exercise's templates with the function a snippet replaces: main, the effect's PS
+    (read once per process, not once per PDF of a batch)."""
     from grader.hlsl.effect import preprocess
     from grader.references import template_file
 
-    glsl = template_file(exercise)
-    out = [(glsl.read_text(encoding="utf-8"), "main")]
-    fx = glsl.with_suffix(".fx")
+    out = [(template_file(exercise).read_text(encoding="utf-8"), "main")]
+    fx = template_file(exercise, "hlsl")
     if fx.is_file():
         text = fx.read_text(encoding="utf-8")
         entry = preprocess(text).technique_entry

@@ -121,6 +121,9 @@ class Measure:
     #: The feature this check guards is absent (no shadow to have acne): a pass would be
     #: vacuous, so with a failed ``needs`` it counts as not measured even when it passed.
     vacuous: bool = False
+    #: When this check fails, every other check's failure is its (NaN in the renders all of
+    #: them measure): each other check then needs this one.
+    blocks_others: bool = False
 
 
 def reference_phrase(name: str) -> str:

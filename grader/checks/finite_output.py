@@ -56,6 +56,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             "canonical_bad_renders": in_canonical,
         },
         hint=POW_HINT if lobe is not None else None,
+        blocks_others=in_canonical > 0,  # every check measures the canonical poses
     )
 
 
@@ -65,7 +66,6 @@ def _in_dark_lobe(ev: Evidence) -> float | None:
     a specular isolation variant (normal mapping) can tell."""
     if "specular" not in ev.scene.variants:
         return None
-    nan = dark = 0
     best = 0.0
     for ref in ev.refs.values():
         nan = dark = 0

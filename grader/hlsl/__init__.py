@@ -39,11 +39,11 @@ import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 from grader.errors import EnvironmentProblem
 from grader.hlsl.detect import looks_like_hlsl
 from grader.hlsl.effect import (
+    Pre,
     bind_arguments,
     choose_entry,
     no_entry_message,
@@ -102,7 +102,7 @@ TEMPLATE_TEXTURES = {"diffuseMap": "diffuseTex", "normalMap": "normalTex", "shad
 _D3D9_SAMPLERS = {"sampler", "sampler1d", "sampler2d", "sampler3d", "samplercube"}
 
 
-def _check_samplers(pre: Any, entry: str) -> None:
+def _check_samplers(pre: Pre, entry: str) -> None:
     """A D3D9 sampler whose sampler_state names no texture reads none in Direct3D: an error
     naming the sampler (grading it with whichever texture would make the grade a guess)."""
     from grader.hlsl.effect import samplers_used

@@ -1,10 +1,16 @@
-"""Our disk caches of arrays: one flat file, read with a single ``read`` and sliced into views.
+"""Our disk caches of arrays: one flat file, mapped into memory and sliced into views.
 
 ``np.savez`` goes through zipfile (a CRC per array, a header parse per array): loading the
 reference renders of one exercise (about 230 arrays, 34 MB) took 0.15-0.2 s of every cold
-``check``; this format loads them in about 0.02 s. Only plain numeric dtypes are accepted, the
+``check``. Reading this format whole still took 0.15 s once the renders had grown to 96 MB;
+mapped (copy-on-write, so the views stay writable and the file is never changed) a cold
+``check`` pays only for the pages its checks touch. Only plain numeric dtypes are accepted, the
 header is JSON, and every offset is checked against the file size, so a damaged or foreign
-file is "no cache" (the caller renders again), never an object unpickled or a crash.
+file is "no cache" (the caller renders again), never an object unpickled or a crash. Files are
+replaced atomically (a new inode), so a mapped file never changes under its reader.
+
+``save_tree``/``load_tree`` keep nested tuples, lists and dicts of arrays and plain scalars the
+same way (the structure as JSON beside the arrays): the checks' student-independent values.
 
 Files are named ``<kind>-<key>.sga`` in the cache folder; writing one removes the older files
 of the same kind beyond the newest few, so the folder does not grow with every grader change.
@@ -14,22 +20,25 @@ from __future__ import annotations
 
 import contextlib
 import json
+import mmap
 import os
 import tempfile
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 MAGIC = b"SGA1"
 ALIGN = 64
-DTYPES = frozenset({"float16", "float32", "float64", "uint8", "int32", "int64", "bool"})
+DTYPES = frozenset({"float16", "float32", "float64", "int8", "uint8", "int32", "int64", "bool"})
 #: Files of one kind kept besides the one just written: a few recent grader versions, so that
 #: switching branches does not render everything again, without keeping every version ever.
 KEEP = 3
 
 
-def save(path: Path, arrays: dict[str, np.ndarray]) -> None:
-    """Write atomically and prune older files of the same kind; failing only costs time."""
+def save(path: Path, arrays: dict[str, np.ndarray], *, keep: int = KEEP) -> None:
+    """Write atomically and prune older files of the same kind beyond ``keep``; failing only
+    costs time."""
     header: dict[str, list[object]] = {}
     offset = 0
     for name, a in arrays.items():
@@ -56,18 +65,20 @@ def save(path: Path, arrays: dict[str, np.ndarray]) -> None:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         return
-    prune(path)
+    prune(path, keep)
 
 
 def load(path: Path) -> dict[str, np.ndarray] | None:
     """The arrays of a file written by ``save`` (views of one buffer), or None."""
     try:
         with path.open("rb") as fh:
-            blob = np.empty(os.fstat(fh.fileno()).st_size, dtype=np.uint8)  # aligned, writable
-            if fh.readinto(blob.data) != len(blob):
+            size = os.fstat(fh.fileno()).st_size
+            if size < 12:
                 return None
-    except OSError:
+            mapped = mmap.mmap(fh.fileno(), size, access=mmap.ACCESS_COPY)
+    except (OSError, ValueError):
         return None
+    blob = np.frombuffer(mapped, dtype=np.uint8)  # page-aligned, writable, private
     if len(blob) < 12 or blob[:4].tobytes() != MAGIC:
         return None
     n = int.from_bytes(blob[4:12].tobytes(), "little")
@@ -110,3 +121,70 @@ def prune(path: Path, keep: int = KEEP) -> None:
     for old in others:
         with contextlib.suppress(OSError):
             old.unlink()
+
+
+class Unstorable(TypeError):
+    """A value that the tree format does not keep (the caller computes it again)."""
+
+
+def save_tree(path: Path, tree: dict[Any, Any], *, keep: int = KEEP) -> int:
+    """Write the entries of ``tree`` that hold only arrays, plain scalars, strings, tuples,
+    lists and dicts (keys likewise); the others are left out. Returns how many were kept."""
+    arrays: dict[str, np.ndarray] = {}
+    entries = []
+    for key, value in tree.items():
+        taken: list[np.ndarray] = []
+        try:
+            entry = [_encode(key, taken, len(arrays)), _encode(value, taken, len(arrays))]
+        except Unstorable:
+            continue
+        arrays.update({str(len(arrays) + i): a for i, a in enumerate(taken)})
+        entries.append(entry)
+    arrays["tree"] = np.frombuffer(json.dumps(entries).encode(), dtype=np.uint8)
+    save(path, arrays, keep=keep)
+    return len(entries)
+
+
+def load_tree(path: Path) -> dict[Any, Any] | None:
+    """What ``save_tree`` wrote, or None for a missing, damaged or foreign file."""
+    data = load(path)
+    if data is None or "tree" not in data:
+        return None
+    try:
+        entries = json.loads(data["tree"].tobytes())
+        return {_decode(k, data): _decode(v, data) for k, v in entries}
+    except (ValueError, TypeError, KeyError, IndexError):
+        return None
+
+
+def _encode(value: Any, taken: list[np.ndarray], base: int) -> Any:
+    if isinstance(value, np.ndarray | np.generic):  # a numpy scalar stays one (its dtype)
+        a = np.asarray(value)
+        if a.dtype.name not in DTYPES:
+            raise Unstorable(a.dtype.name)
+        taken.append(a)
+        return ["a", base + len(taken) - 1, isinstance(value, np.generic)]
+    if value is None or isinstance(value, bool | int | float | str):
+        return ["v", value]
+    if isinstance(value, tuple | list):
+        return ["t" if isinstance(value, tuple) else "l", [_encode(x, taken, base) for x in value]]
+    if isinstance(value, dict):
+        return ["d", [[_encode(k, taken, base), _encode(v, taken, base)] for k, v in value.items()]]
+    raise Unstorable(type(value).__name__)
+
+
+def _decode(node: Any, arrays: dict[str, np.ndarray]) -> Any:
+    tag = node[0]
+    if tag == "a":
+        a = arrays[str(int(node[1]))]
+        return a[()] if node[2] else a
+    if tag == "v":
+        if node[1] is not None and not isinstance(node[1], bool | int | float | str):
+            raise TypeError("not a scalar")
+        return node[1]
+    if tag in ("t", "l"):
+        items = [_decode(x, arrays) for x in node[1]]
+        return tuple(items) if tag == "t" else items
+    if tag == "d":
+        return {_decode(k, arrays): _decode(v, arrays) for k, v in node[1]}
+    raise ValueError(f"unknown tag {tag!r}")

@@ -25,7 +25,7 @@ from grader.frontend import prepare
 from grader.limits import TimeLimit
 from grader.mistakes import load_mistakes
 from grader.pictures import Picture, Pictures
-from grader.references import Fixed, make_fixed, render_set
+from grader.references import Fixed, make_fixed, render_set, save_derived
 from grader.render import Renderer, ShaderBuildError
 from grader.report.model import Diagnosis, Report
 from grader.rubric import Rubric, load_rubric
@@ -284,6 +284,8 @@ class Grader:
                 prepared, own, sub.language, tone=ev.tone, passed=passed
             )
             timings["diagnosis"] = time.perf_counter() - t
+        with limits.paused():  # for the next process: not the student's time
+            save_derived(fixed, self.exercise, self.cache_key)
         shots: tuple[Picture, ...] = ()
         if pictures:
             t = time.perf_counter()

@@ -139,7 +139,7 @@ def _filter(img: np.ndarray, sigma: float, truncate: float) -> np.ndarray:
     pad = [(0, 0)] * (img.ndim - 2) + [(r, r), (r, r)]
     p = np.pad(img, pad, mode="symmetric")
     h, w = img.shape[-2:]
-    rows = sum(k[i] * p[..., :, i : i + w] for i in range(len(k)))
+    rows = np.asarray(sum(k[i] * p[..., :, i : i + w] for i in range(len(k))))
     return np.asarray(sum(k[i] * rows[..., i : i + h, :] for i in range(len(k))))
 
 

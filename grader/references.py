@@ -102,6 +102,8 @@ class Fixed:
     reference_cpu: float | None = None
     #: values the checks derive from the above (masks, reference shading), kept across students
     derived: dict[tuple[Any, ...], Any] = field(default_factory=dict)
+    #: how many of ``derived`` the disk cache holds (loaded or last saved)
+    derived_saved: int = 0
 
 
 #: Where the reference's cost is kept among the cached render sets.
@@ -128,7 +130,23 @@ def make_fixed(
         sets["template"] = render_set(r, prog, scene, canonical)
         r.release_program(prog)
         save_sets(cache, sets)
-    return _fixed(sets)
+    fixed = _fixed(sets)
+    fixed.derived.update(arraystore.load_tree(derived_file(exercise, key)) or {})
+    fixed.derived_saved = len(fixed.derived)
+    return fixed
+
+
+def derived_file(exercise: str, key: str) -> Path:
+    return paths.cache_dir() / f"derived-{exercise}-{key}.sga"
+
+
+def save_derived(fixed: Fixed, exercise: str, key: str) -> None:
+    """Keep what the checks derived for the next process when it grew (a cold ``check`` then
+    skips the checks' student-independent analysis: 0.3 s of normal mapping's)."""
+    if len(fixed.derived) > fixed.derived_saved:
+        # up to 250 MB, and quicker to derive again than the renders: no older versions kept
+        arraystore.save_tree(derived_file(exercise, key), fixed.derived, keep=0)
+        fixed.derived_saved = len(fixed.derived)
 
 
 def _render_references(

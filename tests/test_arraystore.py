@@ -69,3 +69,41 @@ def test_saving_prunes_older_files_of_the_same_kind_only(tmp_path: Path) -> None
         "references-normal-mapping-new.sga",
         "references-shadow-mapping-0001.sga",
     ], f"kept {left}"
+
+
+def test_a_tree_round_trip_keeps_structure_types_and_values(tmp_path: Path) -> None:
+    tree = {
+        ("design", "blinn", False, "left"): (np.ones(3, bool), np.arange(6.0).reshape(2, 3)),
+        ("split", "p", 0.5): {"share": 0.25, "px": np.arange(4), "n": np.int64(7)},
+        ("terms",): ([True, False], [[np.zeros(2)]], None, "text", float("nan")),
+        ("scalar",): np.float32(1.5),
+    }
+    path = tmp_path / "derived-x-1.sga"
+    assert arraystore.save_tree(path, tree) == 4
+    back = arraystore.load_tree(path)
+    assert back is not None and list(back) == list(tree), f"keys {back and list(back)}"
+    design = back[("design", "blinn", False, "left")]
+    assert isinstance(design, tuple) and design[0].dtype == bool
+    assert np.array_equal(design[1], tree[("design", "blinn", False, "left")][1])
+    split = back[("split", "p", 0.5)]
+    assert split["share"] == 0.25 and isinstance(split["n"], np.int64), f"split {split}"
+    terms = back[("terms",)]
+    assert terms[0] == [True, False] and terms[2] is None and np.isnan(terms[4]), f"{terms}"
+    scalar = back[("scalar",)]
+    assert isinstance(scalar, np.float32) and scalar == 1.5, f"scalar {scalar!r}"
+
+
+def test_a_tree_leaves_out_what_it_cannot_keep(tmp_path: Path) -> None:
+    """An object (a Pose, say) is computed again by the next process, never pickled."""
+    tree = {("kept",): np.ones(2), ("object",): (object(), np.ones(2)), ("o",): np.array([None])}
+    path = tmp_path / "derived-x-2.sga"
+    assert arraystore.save_tree(path, tree) == 1
+    back = arraystore.load_tree(path)
+    assert back is not None and list(back) == [("kept",)], f"kept {back and list(back)}"
+
+
+def test_a_forged_tree_is_no_cache(tmp_path: Path) -> None:
+    for tree in ("[[1", '[[["x"], ["v", 1]]]', '[[["a", 99, false], ["v", 1]]]', '{"a": 1}'):
+        path = tmp_path / "derived-x-3.sga"
+        arraystore.save(path, {"tree": np.frombuffer(tree.encode(), np.uint8)})
+        assert arraystore.load_tree(path) is None, f"tree {tree!r} was accepted"

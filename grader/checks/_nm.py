@@ -238,7 +238,7 @@ def tone_curve(ev: Evidence) -> tone.ToneCurve | None:
     names = list(ev.refs)
 
     def make() -> tuple[
-        list[tuple[str, Pose, np.ndarray]], list[np.ndarray], list[list[np.ndarray]], list[bool]
+        list[tuple[str, str, np.ndarray]], list[np.ndarray], list[list[np.ndarray]], list[bool]
     ]:
         where, designs, decides = [], [], []
         references: list[list[np.ndarray]] = [[] for _ in names]
@@ -253,7 +253,7 @@ def tone_curve(ev: Evidence) -> tone.ToneCurve | None:
                 for renders, name in zip(references, names, strict=True):
                     img = metrics.finite(ev.refs[name].at(variant, pose))[..., :3]
                     renders.append(img.reshape(-1, 3)[pick].astype(np.float64))
-                where.append((variant, pose, pick))
+                where.append((variant, pose.name, pick))  # names: kept on disk (arraystore)
                 decides.append(decide)
         return where, designs, references, decides
 

@@ -63,7 +63,10 @@ images = SIZES.flatmap(
         elements=st.one_of(
             st.floats(width=32, allow_nan=True, allow_infinity=True, allow_subnormal=True),
             st.floats(-2, 4, width=32),
-            st.sampled_from([3.4e38, -3.4e38, 1e-45, np.nan, np.inf, -np.inf]),
+            # exact float32 values (hypothesis refuses a value that the array would round)
+            st.sampled_from(
+                [float(np.float32(v)) for v in (3.4e38, -3.4e38, 1e-45, np.nan, np.inf, -np.inf)]
+            ),
         ),
     )
 )

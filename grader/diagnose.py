@@ -5,11 +5,20 @@ Each known mistake, and each pair of them made at once, is rendered once, small
 once (one array operation). A mistake is named when the student is much nearer to it than to
 any reference and it explains a failed check; two are named, each with its own fix, when the
 student is much nearer still to the pair made at once than to either alone.
+
+When the pictures as rendered name nothing, they are compared once more with the student's own
+weights fitted out: constants of the student's own (``0.7 * diff``, a light colour or strength
+typed in, a halved light) scale the terms of every known picture alike and so hid the mistake
+made besides them. Each candidate's full render is fitted as a sum of its own terms (ambient,
+diffuse, specular; for shadow mapping ambient and the rest), each with a gain per colour
+channel within FIT_GAIN: a term left out (the ambient, the highlight) is not a weight, so no
+gain may remove it.
 """
 
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -32,6 +41,16 @@ VARIANTS = {
     "normal-mapping": ("full", "diffuse", "specular"),
     "shadow-mapping": ("full",),
 }
+#: The renders that split a candidate's full render into its terms for the fitted comparison:
+#: normal mapping's ambient, diffuse - ambient and specular; shadow mapping's ambient and
+#: full - ambient (the light that shadows take away).
+TERMS = {
+    "normal-mapping": ("ambient", "diffuse", "specular"),
+    "shadow-mapping": ("ambient",),
+}
+#: A fitted term's gain per channel: a constant of the student's own within these factors of
+#: the uniform's value is their own weight; outside, a term is missing or another one.
+FIT_GAIN = (0.4, 2.5)
 #: A mistake is named when it is this much nearer than the nearest reference ...
 NEARER_THAN_REFERENCE = 0.6
 #: ... and within this factor of the nearest mistake (several may explain one picture).
@@ -45,6 +64,11 @@ PAIRS_OF = 5
 #: ... and every pair with one of this many nearest: a mistake that changes much of the
 #: picture (a transposed TBN) hides the second one, which alone may be far (a flipped green).
 PAIRS_WITH = 2
+#: A second mistake is moot beside a first when making it too changes the first's picture by
+#: less than this share of what it changes alone (a view vector at the origin where there is no
+#: highlight at all): both cannot be the student's, so only one is named. Measured: the moot
+#: combinations change 0.000-0.003 of their own effect, every other one 0.24 or more.
+MOOT = 0.05
 
 
 class Diagnoser:
@@ -67,7 +91,9 @@ class Diagnoser:
         self.mistakes = mistakes
         self.pairs: tuple[Pair, ...] = stored.pairs(mistakes) if stored else pairs(mistakes)
         self.variants = VARIANTS[scene.exercise]
-        self.keys = [(v, p.name) for p in canonical for v in self.variants]
+        rendered = tuple(dict.fromkeys(self.variants + TERMS[scene.exercise]))
+        self.rendered = rendered
+        self.keys = [(v, p.name) for p in canonical for v in rendered]
         if stored is not None:
             names, stack, cover_stack = stored.diagnosis()
             self.cover = cover_stack  # the evidence's own: another driver may cover a pixel more
@@ -75,11 +101,23 @@ class Diagnoser:
             analysis = renderer.analysis_program()
             cover = {p.name: renderer.render(analysis, p)[..., 3] > 0.5 for p in canonical}
             self.cover = np.stack([cover[k[1]] for k in self.keys])  # (renders, h, w)
-        # weight of each covered pixel: 1 / (its render's covered pixels x renders x channels)
-        per_render = np.maximum(self.cover.sum(axis=(1, 2)), 1) * len(self.keys) * 3
-        self.weights = (np.ones(self.cover.shape, np.float32) / per_render[:, None, None])[
-            self.cover
-        ]
+        # weight of each covered pixel: 1 / (its render's covered pixels x renders x channels),
+        # over the renders the plain distance compares (the terms' renders weigh nothing there)
+        plain = np.array([k[0] in self.variants for k in self.keys])
+        per_render = np.maximum(self.cover.sum(axis=(1, 2)), 1) * int(plain.sum()) * 3
+        share = (plain / per_render).astype(np.float32)
+        self.weights = np.broadcast_to(share[:, None, None], self.cover.shape)[self.cover]
+        # where each render's pixels lie along the stack's pixel axis, by variant (the
+        # variants of one pose cover the same pixels, in the same order)
+        ends = np.cumsum(self.cover.sum(axis=(1, 2)))
+        spans = {
+            k: np.arange(e - n, e)
+            for k, e, n in zip(self.keys, ends, self.cover.sum(axis=(1, 2)), strict=True)
+        }
+        self.at = {v: np.concatenate([spans[(v, p.name)] for p in canonical]) for v in rendered}
+        full_px = self.cover[[i for i, k in enumerate(self.keys) if k[0] == "full"]]
+        per_pose = np.maximum(full_px.sum(axis=(1, 2)), 1) * len(canonical) * 3
+        self.full_weights = (np.ones(full_px.shape, np.float32) / per_pose[:, None, None])[full_px]
         #: (sets, covered pixels, 3), float16 as rendered: the disk cache holds it packed, so
         #: a cold process reads one array instead of stacking 90 render sets (0.6 s)
         if stored is not None:
@@ -88,6 +126,11 @@ class Diagnoser:
             cache = paths.cache_dir() / f"diagnosis-{scene.exercise}-{key}.sga"
             self.names, self.stack = self._packed(cache)
         self.index = {n: i for i, n in enumerate(self.names)}
+        self._pair_of = {
+            frozenset((p.first.id, p.second.id)): f"pair:{p.id}"
+            for p in self.pairs
+            if f"pair:{p.id}" in self.index
+        }
 
     def _packed(self, cache: Path) -> tuple[list[str], np.ndarray]:
         data = arraystore.load(cache)
@@ -128,18 +171,15 @@ class Diagnoser:
                     f"known mistake {name!r} does not build: {exc.log[:200]}"
                 ) from None
             renders = render_set(
-                self.r, prog, self.scene, self.canonical, variants=self.variants, stress=False
+                self.r, prog, self.scene, self.canonical, variants=self.rendered, stress=False
             )
             sets[name] = RenderSet({k: v[..., :3].astype(np.float16) for k, v in renders.items()})
             self.r.release_program(prog)
         return sets
 
-    def distances(self, prepared: Prepared, tone: ToneCurve | None = None) -> dict[str, float]:
-        """Mean absolute difference over covered pixels, per known set (mistakes, references;
-        pairs only of the PAIRS_OF nearest mistakes, or with one of the PAIRS_WITH nearest: a
-        pair's two mistakes each explain part of the picture, so at least one is near on its
-        own, and comparing all pairs took 0.3 s). The student's output curve ``tone`` is undone
-        first, as it is for the checks."""
+    def student(self, prepared: Prepared, tone: ToneCurve | None = None) -> np.ndarray:
+        """The student's small renders as the stack holds the known ones, with their output
+        curve ``tone`` undone, as it is for the checks."""
         prog = self.r.program(prepared.glsl)
         try:
             student = render_set(
@@ -156,7 +196,18 @@ class Diagnoser:
             self.r.release_program(prog)
         if tone is not None:
             student = tone.undo(student)
-        mine = np.stack([metrics.finite(student[k])[..., :3] for k in self.keys])[self.cover]
+        blank = np.zeros((*self.cover.shape[1:], 3), np.float32)  # terms' renders: not compared
+        return np.asarray(
+            np.stack(
+                [metrics.finite(student[k])[..., :3] if k in student else blank for k in self.keys]
+            )[self.cover]
+        )
+
+    def distances(self, mine: np.ndarray) -> dict[str, float]:
+        """Mean absolute difference over covered pixels, per known set (mistakes, references;
+        pairs only of the PAIRS_OF nearest mistakes, or with one of the PAIRS_WITH nearest: a
+        pair's two mistakes each explain part of the picture, so at least one is near on its
+        own, and comparing all pairs took 0.3 s)."""
         singles = [n for n in self.names if not n.startswith("pair:")]
         dist = self._distances(mine, singles)
         near = sorted((n for n in singles if not n.startswith("reference:")), key=dist.__getitem__)
@@ -176,6 +227,30 @@ class Diagnoser:
         dist = np.abs(self.stack[rows] - mine[None]).sum(axis=-1) @ self.weights
         return {n: float(d) for n, d in zip(names, dist, strict=True)}
 
+    def fitted(self, mine: np.ndarray) -> dict[str, float]:
+        """Every known set's distance from the student's full renders once each term's gain
+        per channel (FIT_GAIN) is fitted: least squares, clipped, and never worse than the
+        gains of one (the plain full-render distance)."""
+        full = self.at["full"]
+        y = mine[full].astype(np.float32)  # (pixels, 3)
+        w = self.full_weights
+        f = self.stack[:, full].astype(np.float32)  # (sets, pixels, 3)
+        a = self.stack[:, self.at["ambient"]].astype(np.float32)
+        if self.scene.exercise == "normal-mapping":
+            terms = [a, self.stack[:, self.at["diffuse"]] - a, self.stack[:, self.at["specular"]]]
+        else:
+            terms = [a, f - a]
+        t = np.stack(terms, axis=1).astype(np.float32)  # (sets, terms, pixels, 3)
+        gram = np.einsum("nipc,njpc,p->ncij", t, t, w)
+        rhs = np.einsum("nipc,pc,p->nci", t, y, w)
+        eye = np.eye(t.shape[1], dtype=np.float32) * 1e-7
+        gain = np.linalg.solve(gram + eye, rhs[..., None])[..., 0]  # (sets, 3, terms)
+        gain = np.clip(gain, *FIT_GAIN)
+        model = np.einsum("nipc,nci->npc", t, gain)
+        fit = np.abs(model - y[None]).sum(axis=-1) @ w
+        one = np.abs(f - y[None]).sum(axis=-1) @ w
+        return {n: float(min(d1, d2)) for n, d1, d2 in zip(self.names, fit, one, strict=True)}
+
     def named(self, mistake_id: str, language: str) -> list[Diagnosis]:
         """One known mistake by name (the unchanged template is known without measuring)."""
         return [_diagnosis(m, language, 0.0, 0.0) for m in self.mistakes if m.id == mistake_id][:1]
@@ -192,13 +267,30 @@ class Diagnoser:
         """``passed``: the checks the student passed. A known mistake fails every check its
         header lists, so one whose check passed cannot be the student's ("the lighting still
         uses the vertex normal" beside a passed normal_map), however near its picture."""
-        dist = self.distances(prepared, tone)
-        d_ref = min(d for n, d in dist.items() if n.startswith("reference:"))
+        mine = self.student(prepared, tone)
+        dist = self.distances(mine)
         usable = [
             m
             for m in self.mistakes
             if (not m.language or m.language == language) and not set(m.checks) & passed
         ]
+        code = _COMMENT.sub(" ", prepared.glsl)
+        named = self._select(dist, failed, language, usable, code)
+        if named or "image_match" not in failed:
+            return named
+        # constants of the student's own may hide a mistake made besides them (not when the
+        # whole picture matches a reference: then nothing is wrong but the weights)
+        return self._select(self.fitted(mine), failed, language, usable, code)
+
+    def _select(
+        self,
+        dist: dict[str, float],
+        failed: set[str],
+        language: str,
+        usable: list[Mistake],
+        code: str = "",
+    ) -> list[Diagnosis]:
+        d_ref = min(d for n, d in dist.items() if n.startswith("reference:"))
         found: list[tuple[float, Mistake]] = []
         for m in usable:
             d = dist[m.id]
@@ -211,9 +303,31 @@ class Diagnoser:
         if not found:
             return []
         best = found[0][0]
-        return [
-            _diagnosis(m, language, d, d_ref) for d, m in found if d <= NEAR_BEST * best + 1e-6
-        ][:MAX_NAMED]
+        named: list[tuple[float, Mistake]] = []
+        for d, m in found:
+            if d > NEAR_BEST * best + 1e-6:
+                break
+            moot = next((i for i, (_, k) in enumerate(named) if self._moot(k, m)), None)
+            if moot is None:
+                named.append((d, m))
+            elif self._moot(m, named[moot][1]) and m.fits(code) > named[moot][1].fits(code):
+                # the pictures cannot tell the two apart: the one whose premise the code
+                # shows (no highlight has no view vector to be wrong)
+                named[moot] = (d, m)
+        return [_diagnosis(m, language, d, d_ref) for d, m in named][:MAX_NAMED]
+
+    def _moot(self, first: Mistake, second: Mistake) -> bool:
+        """Whether making ``second`` besides ``first`` leaves ``first``'s picture (MOOT)."""
+        pair = self._pair_of.get(frozenset((first.id, second.id)))
+        if pair is None:  # never made together (one line): nothing says they exclude
+            return False
+        ref = next(n for n in self.names if n.startswith("reference:"))
+        return self._between(pair, first.id) < MOOT * self._between(second.id, ref)
+
+    def _between(self, a: str, b: str) -> float:
+        """The plain distance between two known sets."""
+        diff = self.stack[self.index[a]].astype(np.float32) - self.stack[self.index[b]]
+        return float(np.abs(diff).sum(axis=-1) @ self.weights)
 
     def _pair(
         self,
@@ -244,6 +358,9 @@ class Diagnoser:
         if d >= NEARER_THAN_REFERENCE * d_ref or d >= PAIR_NEARER * single:
             return []
         return [_diagnosis(m, language, d, d_ref) for m in (p.first, p.second)]
+
+
+_COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
 
 
 def _diagnosis(m: Mistake, language: str, d: float, d_ref: float) -> Diagnosis:

@@ -181,6 +181,7 @@ class Store:
                 hint_hlsl=m.get("hint_hlsl", ""),
                 title_hlsl=m.get("title_hlsl", ""),
                 language=m.get("language", ""),
+                requires=m.get("requires", ""),
             )
             for m in self.meta()["mistakes"]
         )
@@ -297,6 +298,7 @@ def collect(grader: Any) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
                 "hint_hlsl": m.hint_hlsl,
                 "title_hlsl": m.title_hlsl,
                 "language": m.language,
+                "requires": m.requires,
             }
             for m in grader.mistakes
         ],

@@ -20,7 +20,7 @@ from grader import checks, paths
 from grader.errors import ConfigError
 
 FIELDS = ("mistake", "title", "hint", "checks")
-OPTIONAL = ("hint_hlsl", "title_hlsl", "language")
+OPTIONAL = ("hint_hlsl", "title_hlsl", "language", "requires")
 _HEADER = re.compile(r"^\s*//\s*([a-z_-]+)\s*:\s*(.*?)\s*$")
 
 
@@ -35,6 +35,13 @@ class Mistake:
     hint_hlsl: str = ""
     title_hlsl: str = ""
     language: str = ""  # "" = both; "glsl" / "hlsl": only diagnosed for that language
+    #: a regular expression the student's code (as GLSL, comments removed) matches when this
+    #: mistake can be theirs: what it presumes is there ("a view vector at the origin" presumes
+    #: a highlight, a pow); "" = anything
+    requires: str = ""
+
+    def fits(self, code: str) -> bool:
+        return not self.requires or re.search(self.requires, code) is not None
 
 
 def read_header(path: Path, text: str) -> dict[str, str]:
@@ -74,6 +81,10 @@ def load_mistakes(exercise: str, folder: Path | None = None) -> tuple[Mistake, .
         bad = [c for c in ids if c not in known]
         if bad:
             raise ConfigError(f"{f}: header: checks: unknown check {bad[0]!r}")
+        try:
+            re.compile(h.get("requires", ""))
+        except re.error as exc:
+            raise ConfigError(f"{f}: header: requires: not a regular expression ({exc})") from None
         out.append(
             Mistake(
                 h["mistake"],
@@ -85,6 +96,7 @@ def load_mistakes(exercise: str, folder: Path | None = None) -> tuple[Mistake, .
                 h.get("hint_hlsl", ""),
                 h.get("title_hlsl", ""),
                 h.get("language", ""),
+                h.get("requires", ""),
             )
         )
     names = [m.id for m in out]

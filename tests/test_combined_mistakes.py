@@ -51,7 +51,7 @@ IDS = ["+".join(m for _, m in c[2]) for c in CASES]
 
 @pytest.fixture(scope="module")
 def graders() -> dict[str, Grader]:
-    made = {ex: Grader(Settings(exercise=ex)) for ex in {c[0] for c in CASES}}
+    made = {ex: Grader(Settings(exercise=ex)) for ex in ("normal-mapping", "shadow-mapping")}
     yield made
     for g in made.values():
         g.close()
@@ -82,6 +82,96 @@ def test_each_mistake_alone_is_named_alone(
         report = graders[exercise].grade(source=_edits(file, edit).encode(), submission="1.frag")
         named = [d.id for d in report.report.diagnoses]
         assert named[:1] == [mistake] and len(named) == 1, f"{mistake} alone: named {named}"
+
+
+NO_SPECULAR = (r"ambient \+ diffuse \+ specular", "ambient + diffuse")
+
+
+def _own(name: str, value: float) -> tuple[str, str]:
+    return (rf"\b{name} \* ", f"{value} * ")
+
+
+#: (exercise, reference file, the edits, the one known mistake among them). Written from the
+#: code before the grader ran: the constants are no mistake, so only the mistake is named.
+WITH_CONSTANTS = [
+    ("normal-mapping", NM, (GREEN, _own("kDiffuse", 0.5)), "green-channel-flipped"),
+    (
+        "normal-mapping",
+        NM,
+        (TRANSPOSED, _own("kAmbient", 0.3), _own("kSpecular", 0.4)),
+        "tbn-transposed",
+    ),
+    ("normal-mapping", NM, (NO_SPECULAR, _own("kDiffuse", 0.9)), "specular-missing"),
+    ("shadow-mapping", SM, (NO_DIVIDE, _own("kDiffuse", 0.6)), "no-perspective-divide"),
+    ("shadow-mapping", SM, (V_FLIP, _own("kAmbient", 0.35)), "v-flipped"),
+    ("shadow-mapping", SM, (NO_SPOT, _own("kDiffuse", 0.45)), "spotlight-dropped"),
+]
+
+
+@pytest.mark.parametrize(
+    ("exercise", "file", "edits", "mistake"),
+    WITH_CONSTANTS,
+    ids=[f"{c[3]}+constants" for c in WITH_CONSTANTS],
+)
+def test_a_mistake_beside_constants_of_ones_own_is_named(
+    graders: dict[str, Grader], exercise: str, file: str, edits: Any, mistake: str
+) -> None:
+    report = graders[exercise].grade(source=_edits(file, *edits).encode(), submission="c.frag")
+    named = [d.id for d in report.report.diagnoses]
+    assert named == [mistake], (
+        f"named {named} (distances {[d.distance for d in report.report.diagnoses]}), expected "
+        f"[{mistake}]; failed {[c.id for c in report.report.checks if not c.passed]}"
+    )
+
+
+@pytest.mark.parametrize(
+    ("exercise", "file", "edits"),
+    [
+        ("normal-mapping", NM, (_own("kDiffuse", 0.5), _own("kSpecular", 0.4))),
+        ("normal-mapping", NM, (_own("kAmbient", 0.3),)),
+        ("shadow-mapping", SM, (_own("kDiffuse", 0.6), _own("kAmbient", 0.35))),
+    ],
+    ids=["nm-kd-ks", "nm-ka", "sm-kd-ka"],
+)
+def test_constants_of_ones_own_alone_name_no_mistake(
+    graders: dict[str, Grader], exercise: str, file: str, edits: Any
+) -> None:
+    """Fitting the weights out must not let a mistake explain what only the weights did."""
+    report = graders[exercise].grade(source=_edits(file, *edits).encode(), submission="c.frag")
+    named = [d.id for d in report.report.diagnoses]
+    assert named == [], (
+        f"named {named}; failed {[c.id for c in report.report.checks if not c.passed]}"
+    )
+
+
+def test_no_highlight_yet_is_not_a_view_vector_at_the_origin(graders: dict[str, Grader]) -> None:
+    """Issue 10 item 5: step one done, no specular term written yet. Its pictures are those of
+    eye-at-origin too (that view vector leaves no highlight); only the missing term is named,
+    because a view vector at the origin presumes a highlight in the code (its ``requires``)."""
+    step_one = _edits(
+        NM, NO_SPECULAR, (r"\n    vec3 specular = [^\n]*", ""), (r"\n    vec3 h = [^\n]*", "")
+    )
+    assert "pow" not in step_one
+    report = graders["normal-mapping"].grade(source=step_one.encode(), submission="s.frag")
+    named = [d.id for d in report.report.diagnoses]
+    assert named == ["specular-missing"], f"named {named}"
+    at_origin = _edits(NM, (r"normalize\(eyePos - worldPos\)", "normalize(-worldPos)"))
+    report = graders["normal-mapping"].grade(source=at_origin.encode(), submission="o.frag")
+    named = [d.id for d in report.report.diagnoses]
+    assert named == ["eye-at-origin"], f"a view vector at the origin: named {named}"
+
+
+def test_a_requires_that_is_no_regular_expression_names_file_and_key(tmp_path: Path) -> None:
+    from grader.errors import ConfigError
+
+    (tmp_path / "m.frag").write_text(
+        "// mistake: m\n// title: t\n// hint: h\n// checks: specular\n// requires: pow(\n"
+        "#version 330 core\nvoid main() {}\n",
+        encoding="utf-8",
+    )
+    with pytest.raises(ConfigError, match="requires: not a regular expression") as err:
+        load_mistakes("normal-mapping", folder=tmp_path)
+    assert str(tmp_path / "m.frag") in str(err.value)
 
 
 def test_combine_applies_the_other_files_marked_change_only() -> None:

@@ -1,7 +1,6 @@
 // expect: fail
 // fails-exactly: base_lighting, specular, image_match
 // diagnosis: specular-missing
-// known: no diagnosis: the diagnoser compares whole pictures, and the floor and the literal weights keep this one farther from specular-missing than the mistake threshold; the specular check itself fails with the hint to add the term
 // source: the GameMaker normal-mapping fragment shaders found in several public repositories (vTBN * (texture2D(u_texNormal, uv).xyz * 2.0 - 1.0), then diffuse.rgb *= max(NoL, 0.25)); renamed only: vTBN -> mat3(normalize(worldTangent), normalize(worldBitangent), normalize(worldNormal)), u_texNormal -> normalMap, gm_BaseTexture -> diffuseMap, vTexCoord -> uv, vColour (white) -> vec4(1.0), the literal light direction -> normalize(lightPos - worldPos), texture2D -> texture, gl_FragColor -> fragColor
 // note: the normal map decoded and in the right frame, a floor max(n.l, 0.25) in place of the ambient term, no specular term yet, every uniform but lightPos ignored: step one of the exercise done in a tutorial's own lighting model
 #version 330 core

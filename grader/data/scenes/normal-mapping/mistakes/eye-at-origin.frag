@@ -3,6 +3,7 @@
 // hint: Positions here are in world space, not eye space, so the camera is not at (0, 0, 0). Use "vec3 v = normalize(eyePos - worldPos);".
 // hint_hlsl: Positions here are in world space, not eye space, so the camera is not at (0, 0, 0). Use "float3 v = normalize(eyePos - worldPos);" with worldPos your TEXCOORD0 input.
 // checks: specular
+// requires: \bpow\s*\(
 #version 330 core
 
 in vec3 worldPos;

@@ -3,6 +3,7 @@
 // hint: The view vector must point from the surface to the camera: "vec3 v = normalize(eyePos - worldPos);" in world space, or "normalize(viewDirTS)" in tangent space, not a fixed vec3(0, 0, 1).
 // hint_hlsl: The view vector must point from the surface to the camera: "float3 v = normalize(eyePos - worldPos);" in world space, or "normalize(viewDirTS)" in tangent space, not a fixed float3(0, 0, 1).
 // checks: specular_view_dependent
+// requires: \bpow\s*\(
 #version 330 core
 
 in vec3 worldPos;

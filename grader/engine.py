@@ -283,6 +283,7 @@ class Grader:
             diagnoses = self.diagnoser().diagnose(
                 prepared, own, sub.language, tone=ev.tone, passed=passed
             )
+            diagnoses = self._with_findings(diagnoses, results, sub.language)
             timings["diagnosis"] = time.perf_counter() - t
         with limits.paused():  # for the next process: not the student's time
             save_derived(fixed, self.exercise, self.cache_key)
@@ -308,6 +309,20 @@ class Grader:
             evidence=self.store.describe(self.info) if self.store else None,
         )
         return Graded(report, shots)
+
+    def _with_findings(
+        self, diagnoses: list[Diagnosis], results: tuple[Any, ...], language: str
+    ) -> list[Diagnosis]:
+        """The pictures' diagnoses and the known mistakes a check measured directly (each
+        once; a measured one is certain, so it comes first)."""
+        measured = [
+            dataclasses.replace(d, found_by=c.id, distance=None, reference_distance=None)
+            for c in results
+            for f in c.findings
+            for d in self.diagnoser().named(f, language)
+        ]
+        have = {d.id for d in measured}
+        return measured + [d for d in diagnoses if d.id not in have]
 
     def _reading_notes(self, results: tuple[Any, ...]) -> tuple[str, ...]:
         """What a passing check accepted as a correct reading of the handout (scene.yaml's

@@ -65,6 +65,7 @@ def run_checks(ev: Evidence, rubric: Rubric, *, language: str = "glsl") -> tuple
                 direction="higher" if higher else "lower",
                 required=rule.required,
                 metrics=m.metrics,
+                findings=() if passed else m.findings,
             )
         )
     blockers = tuple(cid for cid, m in measures.items() if m.blocks_others)

@@ -124,6 +124,9 @@ class Measure:
     #: When this check fails, every other check's failure is its (NaN in the renders all of
     #: them measure): each other check then needs this one.
     blocks_others: bool = False
+    #: Known mistakes (ids) the measure established directly, whatever else the shader does
+    #: (a uniform whose change leaves the renders as they were): named in the diagnoses.
+    findings: tuple[str, ...] = ()
 
 
 def reference_phrase(name: str) -> str:

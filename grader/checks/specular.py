@@ -44,6 +44,37 @@ USE = ("A", "D", "S")
 #: A pose's own highlight strength is judged where its highlight is at least this share of
 #: the poses' mean size (a sliver of highlight gives a noisy weight).
 POSE_FAIR = 0.25
+#: The uniforms whose use is measured directly: the variant that changes only that uniform
+#: in "specular", and the known mistake of not using it.
+RESPONSES = {
+    "kSpecular": ("specular_half", "specular-without-kspecular"),
+    "shininess": ("specular_sharp", "shininess-ignored"),
+}
+#: Changing a uniform changes the student's render by less than this share of the reference's
+#: change: the shader does not use it (a constant changes it by exactly 0; a student's own
+#: highlight that uses it changes it by a share near its own strength).
+IGNORED = 0.05
+
+
+def responses(ev: Evidence) -> dict[str, float]:
+    """How much the student's specular-only render changes when one uniform changes, as a
+    share of how much the reference's does. Constants of the student's own, a wrong normal or
+    view vector are the same in both renders and cancel, so this measures only the use."""
+    ref = next(iter(ev.refs.values()))
+
+    def change(renders: Any, variant: str) -> float:
+        total = 0.0
+        for pose in ev.canonical:
+            a = metrics.finite(renders.at("specular", pose))[..., :3]
+            b = metrics.finite(renders.at(variant, pose))[..., :3]
+            total += float(np.abs(a - b)[ev.covered(pose)].sum(dtype=np.float64))
+        return total
+
+    out = {}
+    for uniform, (variant, _) in RESPONSES.items():
+        theirs = ev.once(("response", variant), lambda variant=variant: change(ref, variant))
+        out[uniform] = change(ev.student, variant) / max(theirs, 1e-12)
+    return out
 
 
 def _split(ev: Evidence, name: str, variant: str, pose: Pose) -> dict[str, Any]:
@@ -183,6 +214,10 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     unlit = max(r["specular_unlit"], r["specular2_unlit"])
     hint = None
     found = max(w1) >= 0.1 or max(w2) >= 0.1
+    use = responses(ev)
+    ignored: tuple[str, ...] = ()
+    if found or max(use.values()) > IGNORED:  # a highlight that ignores what it ignores
+        ignored = tuple(u for u, x in use.items() if x < IGNORED)
     # the highlight's shape follows the normal: when that is wrong, the failure is normal_map's
     # (a normal that is not decoded can also leave no highlight at all)
     needs: tuple[str, ...] = ("normal_map",)
@@ -243,8 +278,10 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         msg,
         {
             "reference": best,
+            **{f"{u}_response": round(x, 4) for u, x in use.items()},
             **{f"{n}_{k}": round(v, 4) for n, rr in results.items() for k, v in rr.items()},
         },
         hint=hint,
         needs=needs,
+        findings=tuple(RESPONSES[u][1] for u in ignored),
     )

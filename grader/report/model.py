@@ -85,6 +85,9 @@ class CheckResult:
     threshold: float | None = None
     direction: str | None = None  # "higher" | "lower": which side of threshold passes
     metrics: dict[str, Any] = field(default_factory=dict)
+    #: known mistakes (ids) this check's measure established directly, whatever else the
+    #: shader does: a uniform whose change leaves the renders as they were is not used
+    findings: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if not self.state:
@@ -111,6 +114,8 @@ class CheckResult:
         }
         if self.cause is not None:
             d["cause"] = self.cause
+        if self.findings:
+            d["findings"] = list(self.findings)
         if self.state != "not_graded":
             d.update(
                 value=self.value,
@@ -158,6 +163,7 @@ class CheckResult:
             metrics=dict(data.get("metrics") or {})
             if isinstance(data.get("metrics"), Mapping)
             else {},
+            findings=tuple(str(f) for f in data.get("findings") or () if isinstance(f, str)),
         )
 
 
@@ -171,9 +177,11 @@ class Diagnosis:
     checks: tuple[str, ...] = ()
     distance: float | None = None
     reference_distance: float | None = None
+    #: the check whose own measure found it (no distance then); None: found from the pictures
+    found_by: str | None = None
 
     def to_json(self) -> dict[str, Any]:
-        return {
+        d: dict[str, Any] = {
             "id": self.id,
             "title": self.title,
             "hint": self.hint,
@@ -181,6 +189,9 @@ class Diagnosis:
             "distance": self.distance,
             "reference_distance": self.reference_distance,
         }
+        if self.found_by is not None:
+            d["found_by"] = self.found_by
+        return d
 
     @classmethod
     def from_json(cls, data: Any) -> Diagnosis:
@@ -194,6 +205,7 @@ class Diagnosis:
             checks=tuple(str(c) for c in data.get("checks") or ()),
             distance=float(dist) if isinstance(dist, int | float) else None,
             reference_distance=float(ref) if isinstance(ref, int | float) else None,
+            found_by=data.get("found_by") if isinstance(data.get("found_by"), str) else None,
         )
 
 

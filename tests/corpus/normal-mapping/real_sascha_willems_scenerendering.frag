@@ -1,5 +1,4 @@
 // expect: fail
-// known: the failed checks are now the right ones (normal_map takes the floor for a diffuse law of its own, grader/checks/_nm.py HINGES), but no mistake is named: the literal constants (the floor for the ambient, 0.75 and 16 for the highlight) keep the picture farther from shininess-ignored and specular-without-kspecular than the diagnoser's threshold; the specular check's own hint names the cause
 // fails-exactly: base_lighting, specular
 // diagnosis: shininess-ignored, specular-without-kspecular
 // source: Sascha Willems, Vulkan examples, data/shaders/glsl/scenerendering/scene.frag (github.com/SaschaWillems/Vulkan, commit 6771c52) — whole shader, renamed only: inNormal->worldNormal, inTangent.xyz->worldTangent, inTangent.w (handedness, +1 for this cube)->1.0, inUV->uv, inLightVec->lightPos - worldPos, inViewVec->eyePos - worldPos, samplerColorMap->diffuseMap, samplerNormalMap->normalMap, inColor (glTF vertex colour, white)->vec3(1.0); the ALPHA_MASK branch dropped; kept: max(dot(N, L), 0.15) as the "ambient", Phong pow(.., 16.0) * vec3(0.75)

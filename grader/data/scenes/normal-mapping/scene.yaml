@@ -30,6 +30,10 @@ variants:
   specular: {kAmbient: 0.0, kDiffuse: 0.0}
   scaled: {kAmbient: 0.3, kDiffuse: 0.45, kSpecular: 0.0, lightColor: [1.0, 0.75, 0.5]}
   specular2: {kAmbient: 0.0, kDiffuse: 0.0, kSpecular: 0.35, shininess: 48.0, lightColor: [0.35, 0.75, 1.0]}
+  # "specular" with one uniform changed: a render that stays the same does not use it (the
+  # specular check's responses; whatever else the shader does, it is the same in both)
+  specular_half: {kAmbient: 0.0, kDiffuse: 0.0, kSpecular: 0.35}
+  specular_sharp: {kAmbient: 0.0, kDiffuse: 0.0, shininess: 48.0}
 stress_variants: [full, specular]
 
 # Correct code that renders differently from the references. Each reading is every reference

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import math
 import mmap
 import os
 import tempfile
@@ -95,7 +96,7 @@ def load(path: Path) -> dict[str, np.ndarray] | None:
             dtype, shape, offset = entry
             if dtype not in DTYPES or not all(isinstance(s, int) and s >= 0 for s in shape):
                 return None
-            count = int(np.prod(shape, dtype=np.int64))
+            count = math.prod(shape)
             end = start + int(offset) + count * np.dtype(dtype).itemsize
             if int(offset) < 0 or end > len(blob):
                 return None
@@ -129,15 +130,22 @@ class Unstorable(TypeError):
 
 def save_tree(path: Path, tree: dict[Any, Any], *, keep: int = KEEP) -> int:
     """Write the entries of ``tree`` that hold only arrays, plain scalars, strings, tuples,
-    lists and dicts (keys likewise); the others are left out. Returns how many were kept."""
+    lists and dicts (keys likewise); the others are left out. Returns how many were kept.
+    An array held twice (the same object) is written once and read back as one."""
     arrays: dict[str, np.ndarray] = {}
+    seen: dict[int, int] = {}  # id(array) -> its index
     entries = []
     for key, value in tree.items():
         taken: list[np.ndarray] = []
+        mark = dict(seen)
         try:
-            entry = [_encode(key, taken, len(arrays)), _encode(value, taken, len(arrays))]
+            entry = [
+                _encode(key, taken, len(arrays), mark),
+                _encode(value, taken, len(arrays), mark),
+            ]
         except Unstorable:
             continue
+        seen = mark
         arrays.update({str(len(arrays) + i): a for i, a in enumerate(taken)})
         entries.append(entry)
     arrays["tree"] = np.frombuffer(json.dumps(entries).encode(), dtype=np.uint8)
@@ -157,19 +165,27 @@ def load_tree(path: Path) -> dict[Any, Any] | None:
         return None
 
 
-def _encode(value: Any, taken: list[np.ndarray], base: int) -> Any:
+def _encode(value: Any, taken: list[np.ndarray], base: int, seen: dict[int, int]) -> Any:
     if isinstance(value, np.ndarray | np.generic):  # a numpy scalar stays one (its dtype)
+        if isinstance(value, np.ndarray) and id(value) in seen:
+            return ["a", seen[id(value)], False]
         a = np.asarray(value)
         if a.dtype.name not in DTYPES:
             raise Unstorable(a.dtype.name)
         taken.append(a)
+        if isinstance(value, np.ndarray):
+            seen[id(value)] = base + len(taken) - 1
         return ["a", base + len(taken) - 1, isinstance(value, np.generic)]
     if value is None or isinstance(value, bool | int | float | str):
         return ["v", value]
     if isinstance(value, tuple | list):
-        return ["t" if isinstance(value, tuple) else "l", [_encode(x, taken, base) for x in value]]
+        items = [_encode(x, taken, base, seen) for x in value]
+        return ["t" if isinstance(value, tuple) else "l", items]
     if isinstance(value, dict):
-        return ["d", [[_encode(k, taken, base), _encode(v, taken, base)] for k, v in value.items()]]
+        pairs = [
+            [_encode(k, taken, base, seen), _encode(v, taken, base, seen)] for k, v in value.items()
+        ]
+        return ["d", pairs]
     raise Unstorable(type(value).__name__)
 
 

@@ -17,7 +17,7 @@ from typing import Any, TypeVar, cast
 
 import numpy as np
 
-from grader import checks, digest, gl, interface, limits, loops, metrics
+from grader import checks, digest, gl, interface, limits, loops, metrics, paths
 from grader.checks import Evidence, RenderSet
 from grader.diagnose import Diagnoser
 from grader.evidence import Store, open_store
@@ -26,7 +26,7 @@ from grader.limits import TimeLimit
 from grader.mistakes import load_mistakes
 from grader.pictures import Picture, Pictures
 from grader.references import Fixed, make_fixed, render_set, save_derived
-from grader.render import Renderer, ShaderBuildError
+from grader.render import DepthMaps, Renderer, ShaderBuildError
 from grader.report.model import Diagnosis, Report
 from grader.rubric import Rubric, load_rubric
 from grader.scene import load_scene, with_extra_poses
@@ -139,6 +139,10 @@ class Grader:
             self.store.digest if self.store else "live",
             self.scene.digest,  # with --extra-poses, the TA's file
         )
+        self.depth_maps = DepthMaps(
+            paths.cache_dir() / f"depthmaps-{self.exercise}-{self.cache_key}.sga"
+        )
+        self.renderer.depth_store = self.depth_maps
 
     # -- what does not depend on the student ---------------------------------------------
 
@@ -159,6 +163,7 @@ class Grader:
         if self._diagnoser is None:
             with limits.paused():
                 small = Renderer(self.ctx, self.scene, size=DIAGNOSIS_SIZE)
+                small.depth_store = self.depth_maps
                 self._diagnoser = Diagnoser(
                     small,
                     self.scene,
@@ -287,6 +292,7 @@ class Grader:
             timings["diagnosis"] = time.perf_counter() - t
         with limits.paused():  # for the next process: not the student's time
             save_derived(fixed, self.exercise, self.cache_key)
+            self.depth_maps.save()
         shots: tuple[Picture, ...] = ()
         if pictures:
             t = time.perf_counter()
@@ -397,6 +403,7 @@ class Grader:
     def _picture_maker(self) -> Pictures:
         if self._pictures is None:
             big = Renderer(self.ctx, self.scene, size=PICTURE_SIZE)
+            big.depth_store = self.depth_maps
             shown = tuple(p for p in self.canonical if not p.private)  # never the TA's own
             self._pictures = Pictures(big, shown, stored=self.store)
         return self._pictures

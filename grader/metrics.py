@@ -81,8 +81,9 @@ def abs_diff(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Per-pixel mean absolute RGB difference, NaN counted as far away (1 per channel)."""
     with np.errstate(invalid="ignore", over="ignore"):  # inf - inf is NaN: far away below
         d = np.abs(np.asarray(a, np.float32)[..., :3] - np.asarray(b, np.float32)[..., :3])
-        d = np.nan_to_num(d, nan=1.0, posinf=1.0, neginf=1.0)
-        return np.asarray(np.minimum(d, COLOUR_LIMIT).mean(axis=-1), np.float32)
+        if not float(d.max(initial=0.0)) <= COLOUR_LIMIT:  # NaN, Inf or huge: True for NaN
+            d = np.minimum(np.nan_to_num(d, nan=1.0, posinf=1.0, neginf=1.0), COLOUR_LIMIT)
+        return np.asarray(d.mean(axis=-1), np.float32)
 
 
 def ratio(num: float, den: float, *, eps: float = 1e-6, empty: float = 0.0) -> float:

@@ -107,3 +107,15 @@ def test_a_forged_tree_is_no_cache(tmp_path: Path) -> None:
         path = tmp_path / "derived-x-3.sga"
         arraystore.save(path, {"tree": np.frombuffer(tree.encode(), np.uint8)})
         assert arraystore.load_tree(path) is None, f"tree {tree!r} was accepted"
+
+
+def test_an_array_held_twice_is_written_once(tmp_path: Path) -> None:
+    big = np.ones((256, 256), np.float64)
+    tree = {("design", "a"): (big, big), ("again",): big}
+    path = tmp_path / "derived-x-4.sga"
+    arraystore.save_tree(path, tree)
+    assert path.stat().st_size < 1.5 * big.nbytes, f"{path.stat().st_size} bytes for one array"
+    back = arraystore.load_tree(path)
+    assert back is not None
+    x, y = back[("design", "a")]
+    assert x is y and back[("again",)] is x, "the shared array came back as copies"

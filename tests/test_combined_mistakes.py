@@ -92,13 +92,14 @@ def _own(name: str, value: float) -> tuple[str, str]:
 
 
 #: (exercise, reference file, the edits, the one known mistake among them). Written from the
-#: code before the grader ran: the constants are no mistake, so only the mistake is named.
+#: code before the grader ran: constants for kAmbient and kDiffuse are no known mistake (the
+#: base_lighting check names them), so only the mistake is named.
 WITH_CONSTANTS = [
     ("normal-mapping", NM, (GREEN, _own("kDiffuse", 0.5)), "green-channel-flipped"),
     (
         "normal-mapping",
         NM,
-        (TRANSPOSED, _own("kAmbient", 0.3), _own("kSpecular", 0.4)),
+        (TRANSPOSED, _own("kAmbient", 0.3), _own("kDiffuse", 0.6)),
         "tbn-transposed",
     ),
     ("normal-mapping", NM, (NO_SPECULAR, _own("kDiffuse", 0.9)), "specular-missing"),
@@ -127,7 +128,7 @@ def test_a_mistake_beside_constants_of_ones_own_is_named(
 @pytest.mark.parametrize(
     ("exercise", "file", "edits"),
     [
-        ("normal-mapping", NM, (_own("kDiffuse", 0.5), _own("kSpecular", 0.4))),
+        ("normal-mapping", NM, (_own("kDiffuse", 0.5), _own("kAmbient", 0.2))),
         ("normal-mapping", NM, (_own("kAmbient", 0.3),)),
         ("shadow-mapping", SM, (_own("kDiffuse", 0.6), _own("kAmbient", 0.35))),
     ],
@@ -136,7 +137,9 @@ def test_a_mistake_beside_constants_of_ones_own_is_named(
 def test_constants_of_ones_own_alone_name_no_mistake(
     graders: dict[str, Grader], exercise: str, file: str, edits: Any
 ) -> None:
-    """Fitting the weights out must not let a mistake explain what only the weights did."""
+    """Fitting the weights out must not let a mistake explain what only the weights did.
+    (A constant for kSpecular or shininess is a known mistake of its own, which the specular
+    check measures: tests/test_uniform_use.py.)"""
     report = graders[exercise].grade(source=_edits(file, *edits).encode(), submission="c.frag")
     named = [d.id for d in report.report.diagnoses]
     assert named == [], (

@@ -144,18 +144,34 @@ def closest_reference(ev: Evidence, variant: str = "full", *, readings: bool = F
     key = ("closest", variant, readings)
     if key not in ev.cache:
         names = [*ev.refs, *(ev.readings if readings else ())]
-
-        def err(name: str) -> float:
-            return float(
-                np.mean(
+        if len(names) == 1:
+            ev.cache[key] = names[0]
+        else:
+            # every candidate at once, on the covered pixels (the background is the same
+            # clear colour in every reference, so leaving it out keeps the order):
+            # (candidates, pixels, 3), stacked once per Grader
+            cov = [ev.covered(p) for p in ev.canonical]
+            theirs = ev.once(
+                ("closest-stack", variant, tuple(names)),
+                lambda: np.stack(
                     [
-                        metrics.abs_diff(
-                            ev.student.at(variant, p), ev.reference(name).at(variant, p)
-                        ).mean()
-                        for p in ev.canonical
+                        np.concatenate(
+                            [
+                                ev.reference(n).at(variant, p)[..., :3][c]
+                                for p, c in zip(ev.canonical, cov, strict=True)
+                            ]
+                        )
+                        for n in names
                     ]
-                )
+                ),
             )
-
-        ev.cache[key] = min(names, key=err) if len(names) > 1 else names[0]
+            mine = np.concatenate(
+                [
+                    ev.student.at(variant, p)[..., :3][c]
+                    for p, c in zip(ev.canonical, cov, strict=True)
+                ]
+            )
+            # every pixel weighs the same, as in the mean over whole images of one size
+            err = metrics.abs_diff(theirs, mine[None]).mean(axis=-1)
+            ev.cache[key] = names[int(np.argmin(err))]
     return str(ev.cache[key])

@@ -63,6 +63,8 @@ def negative_light(ev: Evidence) -> tuple[float, float, str]:
     if key not in ev.cache:
         share, low, where = 0.0, 0.0, ""
         for (variant, pose_name), img in ev.shown.items():
+            if float(img[..., :3].min()) >= 0.0:  # nothing below zero (False for NaN)
+                continue
             cov = ev.gbuffer[pose_name][..., 3] > 0.5
             px = metrics.finite(img)[..., :3][cov].min(axis=-1)
             if not len(px):

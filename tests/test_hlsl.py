@@ -1006,3 +1006,64 @@ def test_a_clamping_sampler_state_on_a_repeated_texture_is_said() -> None:
     ]
     assert said and "address mode to clamp" in said[0] and "Wrap" in said[0], said
     assert not hlsl.translate(src, exercise="shadow-mapping").warnings
+
+
+#: Scalars where vectors are expected, in the call forms effect files use (issue 14: "a scalar
+#: passed to a vector parameter produced invalid SPIR-V"): each must translate, build and
+#: grade like the file it was written into. (helper function, the albedo line)
+SCALAR_CALLS = {
+    "float3-param": ("float3 s3(float3 x, float3 k) { return x * k; }", "s3(ALBEDO, 1.0f)"),
+    "float3-param-int": ("float3 s3(float3 x, float3 k) { return x * k; }", "s3(ALBEDO, 1)"),
+    "float3-param-variable": ("float3 s3(float3 x) { return x; }", "ALBEDO * s3(one)"),
+    "float3-param-dot": ("float3 s3(float3 x) { return x; }", "ALBEDO * s3(dot(one, one))"),
+    "float4-param-swizzled": ("float4 id4(float4 x) { return x; }", "id4(1.0f).rgb * ALBEDO"),
+    "half3-param": ("half3 h3(half3 x) { return x; }", "ALBEDO * h3(1.0h)"),
+    "float3-return": ("float3 ones() { return 1.0f; }", "ALBEDO * ones()"),
+    "inout-float3": ("void acc(inout float3 c, float3 add) { c += add; }", "ALBEDO + 0.0f * one"),
+    "overloads": (
+        "float3 k(float3 x) { return x; } float k(float x) { return x; }",
+        "ALBEDO * k(1.0f)",
+    ),
+    "lerp": ("", "lerp(ALBEDO, 0.0f, 0.0f)"),
+    "max-int": ("", "max(ALBEDO, 0)"),
+    "clamp-int": ("", "clamp(ALBEDO, 0, 1)"),
+    "smoothstep": ("", "ALBEDO * smoothstep(0, 1, float3(1, 1, 1))"),
+    "pow-vector-scalar": ("", "pow(ALBEDO, 1.0f)"),
+    "mul-scalar": ("", "mul(1.0f, ALBEDO)"),
+    "fmod-vector-scalar": ("", "tex2D(diffuseMap, fmod(input.uv + 2.0f, 1.0f)).rgb"),
+    "cast": ("", "ALBEDO * (float3)1.0f"),
+    "saturate-int": ("", "ALBEDO * saturate(1)"),
+    "tex2Dlod": ("", "tex2Dlod(diffuseMap, float4(input.uv, 0, 0)).rgb"),
+}
+
+
+@pytest.fixture(scope="module")
+def hlsl_grader() -> Any:
+    from grader.engine import Grader
+    from grader.settings import Settings
+
+    g = Grader(Settings(exercise="normal-mapping", language="hlsl"))
+    yield g
+    g.close()
+
+
+@pytest.mark.parametrize("name", sorted(SCALAR_CALLS))
+def test_scalars_where_vectors_go_translate_and_grade(hlsl_grader: Any, name: str) -> None:
+    helper, expr = SCALAR_CALLS[name]
+    base = (ROOT / "tests/corpus/normal-mapping/pass_hlsl_d3d9_blinn_mul_tbn.fx").read_text()
+    line = "    float3 albedo = tex2D(diffuseMap, input.uv).rgb;"
+    assert line in base
+    src = base.replace(
+        "float4 PS(PS_INPUT input) : COLOR0", f"{helper}\nfloat4 PS(PS_INPUT input) : COLOR0"
+    )
+    src = src.replace(
+        line,
+        "    float one = 1.0f;\n    float3 albedo = "
+        + expr.replace("ALBEDO", "tex2D(diffuseMap, input.uv).rgb")
+        + ";",
+    )
+    report = hlsl_grader.grade(source=src.encode(), submission=f"{name}.fx").report
+    errors = [e.message[:200] for e in report.compile_errors]
+    assert report.status == "graded" and report.score == report.max_score, (
+        f"{name}: {report.status}, {report.score}; {errors or [c.message for c in report.checks if not c.passed]}"
+    )

@@ -259,6 +259,7 @@ class Grader:
             fixed.gbuffer,
             fixed=fixed.derived,
             readings=fixed.readings,
+            analyses=fixed.analyses,
         )
         ev = undo_tone(ev)
         try:

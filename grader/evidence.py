@@ -274,6 +274,9 @@ def collect(grader: Any) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         arrays |= _set_arrays(f"reading:{name}", rs, HALF)
     gbuffer = RenderSet({("g", pose): img for pose, img in fixed.gbuffer.items()})
     arrays |= _set_arrays("gbuffer", gbuffer, np.float32)
+    for name, per_pose in fixed.analyses.items():
+        rs = RenderSet({("g", pose): img for pose, img in per_pose.items()})
+        arrays |= _set_arrays(f"analysis:{name}", rs, np.float32)
     arrays["set|cost|cpu|reference"] = np.array([fixed.reference_cpu or 0.0])
     diag = grader.diagnoser()
     arrays["diag|stack"] = diag.stack

@@ -33,23 +33,35 @@ def reference_files(exercise: str) -> dict[str, Path]:
     return found
 
 
-READING_MARK = re.compile(r"^(\s*)(.*?)\s*//\s*reading\s+([\w-]+):\s*(.*?)\s*$")
+READING_MARK = re.compile(r"^(\s*)(.*?)\s*//\s*(reading|analysis)\s+([\w-]+):\s*(.*?)\s*$")
+#: The analyses a reference file may mark (``// analysis <name>: <code>``): the first
+#: reference rendered with that line is a G-buffer of the right normal's values. "lambert":
+#: its n.l unclamped (the checks see the reference's clamped one in its renders).
+ANALYSES = ("lambert",)
 
 
-def reading_source(text: str, reading: str, *, file: Path) -> str:
-    """A reference's source as a reading sees it: each line marked
+def reading_source(text: str, reading: str, *, file: Path, kind: str = "reading") -> str:
+    """A reference's source as a reading (or an analysis) sees it: each line marked
     ``<code>  // reading <name>: <other code>`` holds <other code> instead."""
     out, found = [], False
     for line in text.splitlines():
         m = READING_MARK.match(line)
-        if m and m.group(3) == reading:
-            out.append(m.group(1) + m.group(4))
+        if m and m.group(3) == kind and m.group(4) == reading:
+            out.append(m.group(1) + m.group(5))
             found = True
         else:
             out.append(line)
     if not found:
-        raise ConfigError(f"{file}: no line is marked '// reading {reading}: <code>'")
+        raise ConfigError(f"{file}: no line is marked '// {kind} {reading}: <code>'")
     return "\n".join(out) + "\n"
+
+
+def marked_analyses(text: str) -> set[str]:
+    return {
+        m.group(4)
+        for line in text.splitlines()
+        if (m := READING_MARK.match(line)) and m.group(3) == "analysis"
+    }
 
 
 def template_file(exercise: str, language: str = "glsl") -> Path:
@@ -98,6 +110,8 @@ class Fixed:
     #: the references as each correct reading renders them, by name ("blinn" + reading)
     readings: dict[str, RenderSet]
     gbuffer: dict[str, np.ndarray]  # pose name -> analysis.frag output
+    #: analysis name (ANALYSES) -> pose name -> the first reference rendered with that line
+    analyses: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
     #: CPU seconds the first reference's render set took here (the time limit's unit)
     reference_cpu: float | None = None
     #: values the checks derive from the above (masks, reference shading), kept across students
@@ -173,6 +187,16 @@ def _render_references(
             r.release_program(prog)
     analysis = r.analysis_program()
     sets["gbuffer"] = RenderSet({("g", p.name): r.render(analysis, p) for p in scene.poses})
+    first = next(iter(reference_files(scene.exercise).values()))
+    text = first.read_text(encoding="utf-8")
+    for name in sorted(marked_analyses(text)):
+        if name not in ANALYSES:
+            raise ConfigError(f"{first}: unknown analysis {name!r} (known: {', '.join(ANALYSES)})")
+        prog = r.own_program(first, text=reading_source(text, name, file=first, kind="analysis"))
+        sets[f"analysis:{name}"] = RenderSet(
+            {("g", p.name): r.render(prog, p)[..., 0].copy() for p in scene.poses}
+        )
+        r.release_program(prog)
     return sets
 
 
@@ -182,6 +206,11 @@ def _fixed(sets: dict[str, RenderSet]) -> Fixed:
         template=sets["template"],
         readings={k.split(":", 1)[1]: v for k, v in sets.items() if k.startswith("reading:")},
         gbuffer={pose: img for (_, pose), img in sets["gbuffer"].items()},
+        analyses={
+            name[len("analysis:") :]: {pose: img for (_, pose), img in rs.items()}
+            for name, rs in sets.items()
+            if name.startswith("analysis:")
+        },
         reference_cpu=float(sets["cost"][COST].reshape(-1)[0]),
     )
 

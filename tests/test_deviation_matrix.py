@@ -70,6 +70,20 @@ CLASSES = [
         _edit(NM, r"max\(dot\(n, l\), 0\.0\)", "dot(n, l)"),
         frozenset({"base_lighting"}),
     ),
+    # a diffuse law that lights the side turned away from the light: base_lighting's (the
+    # law), not normal_map's (the normal is right)
+    Deviation(
+        "half-Lambert diffuse law",
+        "normal-mapping",
+        _edit(NM, r"max\(dot\(n, l\), 0\.0\)", "(dot(n, l) * 0.5 + 0.5)"),
+        frozenset({"base_lighting"}),
+    ),
+    Deviation(
+        "half-Lambert squared (Valve)",
+        "normal-mapping",
+        _edit(NM, r"max\(dot\(n, l\), 0\.0\)", "pow(dot(n, l) * 0.5 + 0.5, 2.0)"),
+        frozenset({"base_lighting"}),
+    ),
     Deviation(
         "literal specular weight",
         "normal-mapping",

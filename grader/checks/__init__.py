@@ -81,6 +81,8 @@ class Evidence:
     tone: ToneCurve | None = None
     #: what the student's shader output, before ``tone`` was undone (None: ``student`` itself)
     output: RenderSet | None = None
+    #: the first reference's analysis renders (references.ANALYSES): name -> pose -> image
+    analyses: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
 
     @property
     def shown(self) -> RenderSet:

@@ -41,6 +41,13 @@ def shading(ev: Evidence, renders: RenderSet, pose: Pose) -> np.ndarray:
     return np.asarray(store[key])
 
 
+def lambert(ev: Evidence, pose: Pose) -> np.ndarray | None:
+    """The right normal's n.l, unclamped, on the covered pixels (the first reference's
+    "lambert" analysis); None without it."""
+    found = ev.analyses.get("lambert", {}).get(pose.name)
+    return None if found is None else np.asarray(metrics.finite(found)[ev.covered(pose)])
+
+
 def lit_mask(ev: Evidence, pose: Pose) -> np.ndarray:
     """Pixels the reference lights directly (bumped n.l > SHADING_LIT) on the cube."""
     ref = next(iter(ev.refs.values()))
@@ -128,7 +135,12 @@ BASES = ("A", "D", "S", "L")
 #: of the student's own that is still a function of the right normal's n.l (a floor
 #: max(n.l, 0.15) standing in for the ambient, a softened terminator) is not a wrong normal.
 HINGE_KNOTS = (0.05, 0.1, 0.2, 0.3, 0.5, 0.7)
-HINGES = tuple(f"H{t:g}" for t in HINGE_KNOTS)
+#: ... and albedo * max(-n.l - u, 0) of the right normal's n.l unclamped (the first
+#: reference's "lambert" analysis), where it faces away from the light: a diffuse law that
+#: lights that side too (half-Lambert n.l * 0.5 + 0.5, wrap lighting) is also still a
+#: function of the right normal.
+BACK_KNOTS = (0.0, 0.25, 0.5)
+HINGES = tuple(f"H{t:g}" for t in HINGE_KNOTS) + tuple(f"B{u:g}" for u in BACK_KNOTS)
 
 
 def bases(ev: Evidence, ref_name: str, variant: str, pose: Pose) -> dict[str, np.ndarray]:
@@ -160,7 +172,15 @@ def hinges(ev: Evidence, ref_name: str, pose: Pose) -> dict[str, np.ndarray]:
         cov = ev.covered(pose)
         alb = np.maximum(albedo(ev, pose)[cov], 1e-3)
         nl = shading(ev, ev.reference(ref_name), pose)[cov][:, None]
-        return {h: alb * np.maximum(t - nl, 0.0) for h, t in zip(HINGES, HINGE_KNOTS, strict=True)}
+        out = {f"H{t:g}": alb * np.maximum(t - nl, 0.0) for t in HINGE_KNOTS}
+        unclamped = lambert(ev, pose)
+        for u in BACK_KNOTS:  # without the analysis (an older kit): no such term (weight 0)
+            out[f"B{u:g}"] = (
+                alb * np.maximum(-unclamped[:, None] - u, 0.0)
+                if unclamped is not None
+                else np.zeros_like(alb)
+            )
+        return out
 
     return dict(ev.once(("hinges", ref_name, pose.name), make))
 

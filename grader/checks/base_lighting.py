@@ -13,7 +13,10 @@ model puts a highlight are left out, so a kSpecular the shader ignores does not 
 - negative: the share of the cube's pixels with a colour below zero in any render (an
   unclamped n.l), which the display shows as black and no fit of shapes notices;
 - tone: an output curve (gamma correction, a tone map: grader.tone) bends all light; every
-  other part, and every other check, measures the renders with it undone.
+  other part, and every other check, measures the renders with it undone;
+- law: diffuse light where the right normal faces away from the light (half-Lambert, wrap
+  lighting), against the diffuse light where it faces the light; a wrong normal lights there
+  too, so this part relies on normal_map.
 The worst one counts.
 """
 
@@ -43,6 +46,9 @@ HINT_HLSL = (
 HIGHLIGHT = 0.002
 #: Below this share of the reference's diffuse light, kDiffuse = 0 took nothing away.
 KD_RESPONSE_MIN = 0.5
+#: Where the right normal's n.l (unclamped) is below this, the Lambert factor is 0: clearly
+#: turned away, so that filtering at the terminator does not count.
+AWAY = -0.2
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
@@ -54,7 +60,8 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     ref = next(iter(ev.refs.values()))
     light = np.array(ev.uniform("diffuse", "lightColor"), np.float32)
     sums = dict.fromkeys(
-        ("kd_e", "kd_m", "amb_e", "amb_m", "lin_e", "lin_m", "col_e", "col_n"), 0.0
+        ("kd_e", "kd_m", "amb_e", "amb_m", "lin_e", "lin_m", "col_e", "col_n", "law_e", "law_m"),
+        0.0,
     )
     fit_a, fit_d = [], []
     per_pose: list[dict[str, np.ndarray]] = []
@@ -76,6 +83,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
                 "r_dif": px(ref.at("diffuse", pose)),
                 "alb": px(_nm.albedo(ev, pose)) * light,
                 "unlit": np.asarray(~_nm.lit_mask(ev, pose)[at]),
+                "away": _away(ev, pose, keep),
             }
 
         f = ev.once(("base_px", pose.name), reference_side)
@@ -89,7 +97,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
                 "s_amb": px(ev.student.at("ambient", pose)),
                 "s_dif": px(ev.student.at("diffuse", pose)),
                 "s_sc": px(ev.student.at("scaled", pose)),
-                **{k: f[k] for k in ("r_amb", "r_dif", "alb", "unlit")},
+                **{k: f[k] for k in ("r_amb", "r_dif", "alb", "unlit", "away")},
             }
         )
     for p in per_pose:  # how much of their own light above the ambient kDiffuse = 0 took away
@@ -112,6 +120,10 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
                 sums["amb_m"] += float(p["r_amb"][u].mean())
             s_amb = p["r_amb"] * _own_scale(p)
         s_d = p["s_dif"] - s_amb
+        away = p["away"]
+        if away.any() and (~away).any():
+            sums["law_e"] += float(np.abs(s_d[away]).mean())
+            sums["law_m"] += float((p["r_dif"] - p["r_amb"])[~away & ~p["unlit"]].mean())
         predicted = s_amb * (ka2 / ka) + s_d * (kd2 / kd) * tint
         sums["lin_e"] += float(np.abs(p["s_sc"] - predicted).mean())
         sums["lin_m"] += float(np.abs(p["s_sc"]).mean())
@@ -135,6 +147,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         "ambient": amb,
         "scaling": lin,
         "colour": col,
+        "law": metrics.ratio(sums["law_e"], sums["law_m"]),
     }
     worst = metrics.worst(parts, higher_is_better=False)
     value = parts[worst]
@@ -180,7 +193,16 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         message,
         {k: round(float(v), 4) for k, v in parts.items()} | {"kd_response": round(kd_response, 4)},
         hint,
+        # light where the right normal faces away also comes from a wrong normal
+        needs=("normal_map",) if worst == "law" else (),
     )
+
+
+def _away(ev: Evidence, pose: Pose, keep: np.ndarray) -> np.ndarray:
+    """Of the covered pixels outside the highlight, those where the right normal faces away
+    from the light (AWAY); none without the reference's "lambert" analysis."""
+    nl = _nm.lambert(ev, pose)
+    return np.zeros(int(keep.sum()), bool) if nl is None else np.asarray(nl[keep] < AWAY)
 
 
 def _own_scale(p: dict[str, np.ndarray]) -> float:
@@ -213,6 +235,13 @@ def _explain(worst: str, a_rel: np.ndarray, d_rel: np.ndarray) -> tuple[str, str
             "",
             "Clamp the Lambert factor: kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor "
             "(and in the specular term, pow(max(dot(n, h), 0.0), shininess)).",
+        )
+    if worst == "law":
+        return (
+            "the diffuse term lights the side of the surface turned away from the light (a "
+            "half-Lambert or wrap law): there the Lambert factor is 0",
+            "Use the template's Lambert factor: kDiffuse * max(dot(n, l), 0.0) * albedo * "
+            "lightColor, not dot(n, l) * 0.5 + 0.5 or another law of your own.",
         )
     if worst == "tone":
         return (

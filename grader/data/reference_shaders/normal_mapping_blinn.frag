@@ -31,5 +31,5 @@ void main() {
     vec3 diffuse = kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor;
     vec3 specular = kSpecular * pow(max(dot(n, h), 0.0), shininess) * lightColor;
 
-    fragColor = vec4(ambient + diffuse + specular, 1.0);
+    fragColor = vec4(ambient + diffuse + specular, 1.0);  // analysis lambert: fragColor = vec4(vec3(dot(n, l)), 1.0);
 }

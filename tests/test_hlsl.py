@@ -1034,6 +1034,12 @@ SCALAR_CALLS = {
     "cast": ("", "ALBEDO * (float3)1.0f"),
     "saturate-int": ("", "ALBEDO * saturate(1)"),
     "tex2Dlod": ("", "tex2Dlod(diffuseMap, float4(input.uv, 0, 0)).rgb"),
+    # a 'uniform' parameter of a helper (3ds Max, FX Composer) given a scalar of globals: glslang wrote
+    # invalid SPIR-V for it until the keyword, which means nothing there, was dropped
+    "uniform-param-of-a-helper": (
+        "half4 sc(half3 x, uniform half4 k) { return half4(x, 1) * k; }",
+        "sc(ALBEDO, max(kAmbient, 0.5) / max(kAmbient, 0.5)).rgb",
+    ),
 }
 
 
@@ -1066,4 +1072,20 @@ def test_scalars_where_vectors_go_translate_and_grade(hlsl_grader: Any, name: st
     errors = [e.message[:200] for e in report.compile_errors]
     assert report.status == "graded" and report.score == report.max_score, (
         f"{name}: {report.status}, {report.score}; {errors or [c.message for c in report.checks if not c.passed]}"
+    )
+
+
+def test_a_compile_argument_naming_the_parameter_is_the_global(hlsl_grader: Any) -> None:
+    """'compile ps_3_0 PS(lightColor)' for 'uniform float3 lightColor' (3ds Max's habit): the
+    constant bound to the parameter is the global of that name."""
+    base = (ROOT / "tests/corpus/normal-mapping/pass_hlsl_d3d9_blinn_mul_tbn.fx").read_text()
+    src = base.replace(
+        "float4 PS(PS_INPUT input) : COLOR0",
+        "float4 PS(PS_INPUT input, uniform float3 lightColor) : COLOR0",
+    )
+    src = src.replace("compile ps_3_0 PS()", "compile ps_3_0 PS(lightColor)")
+    assert src.count("lightColor)") >= 2
+    report = hlsl_grader.grade(source=src.encode(), submission="own.fx").report
+    assert report.status == "graded" and report.score == report.max_score, (
+        f"{report.status} {report.score}: {[c.message for c in report.checks if not c.passed]}"
     )

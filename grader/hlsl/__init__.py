@@ -46,6 +46,7 @@ from grader.hlsl.effect import (
     Pre,
     bind_arguments,
     choose_entry,
+    drop_helper_uniforms,
     no_entry_message,
     preprocess,
     rewrite_intrinsics,
@@ -153,7 +154,7 @@ def translate(
     choice = choose_entry(pre, entry, SAMPLERS[exercise])
     entry_name = choice.entry
     _check_samplers(pre, entry_name)
-    text = pre.text
+    text = drop_helper_uniforms(pre.text, pre, entry_name)
     fn = pre.defs.get(entry_name)
     if fn is not None:
         text = bind_arguments(text, fn, choice.args, warnings, choice.line)

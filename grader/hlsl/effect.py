@@ -656,9 +656,27 @@ def bind_arguments(
             "it is 0 unless it is one of the grader's uniforms"
         )
     if not consts:
-        return text
+        return "".join(chars)
     body = fn.body[0]
     return "".join(chars[: body + 1]) + " " + " ".join(consts) + "".join(chars[body + 1 :])
+
+
+def drop_helper_uniforms(text: str, pre: Pre, entry: str) -> str:
+    """``uniform`` on the parameters of a function other than the entry point means nothing
+    in Direct3D (only an entry point's uniform parameters are constants, bound by its compile
+    arguments), but glslang then mistranslates a scalar passed to such a vector parameter
+    into invalid SPIR-V (3ds Max and FX Composer helpers: ``blinn2(.., uniform half4
+    specularColor, ..)`` called with ``kSpecular * colorMap.a``). The keyword is blanked, so
+    no offset or line moves."""
+    chars = list(text)
+    for name, fn in pre.defs.items():
+        if name == entry:
+            continue
+        lo, hi = fn.params
+        for m in re.finditer(r"\buniform\b", text[lo:hi]):
+            for k in range(lo + m.start(), lo + m.end()):
+                chars[k] = " "
+    return "".join(chars)
 
 
 #: Intrinsics glslang translates otherwise than Direct3D defines them, with those definitions

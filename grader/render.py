@@ -7,6 +7,7 @@ are rendered once per pose and shared by every shader graded in the same process
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, ClassVar
@@ -19,6 +20,10 @@ from grader.scene import Pose, Scene, TextureSpec, UniformValue, pose_uniforms
 from grader.shaders import assemble
 
 TEXTURE_UNITS = {"diffuseMap": 0, "normalMap": 1, "shadowMap": 1}
+#: ``uniform samplerCube name;`` in a shader's source (an array of samplers is left alone)
+SAMPLER_DECL = re.compile(r"\buniform\s+(?:(?:lowp|mediump|highp)\s+)?(sampler\w+)\s+(\w+)\s*;")
+#: Where the shader's own samplers read their black textures: units after the scene's.
+FOREIGN_UNIT = 4
 ATTRIBUTES = {
     "in_position": "position",
     "in_normal": "normal",
@@ -43,6 +48,10 @@ class Program:
 
     glprog: Any
     members: frozenset[str]  # uniform and attribute names the linker kept
+    #: samplers of the shader's own (not the scene's textures), with their GLSL types: each
+    #: reads a black texture of its type on a unit of its own (left at unit 0, a samplerCube
+    #: beside diffuseMap's 2D texture made every draw fail, and a sampler2D read diffuseMap)
+    foreign_samplers: tuple[tuple[str, str], ...] = ()
 
     def release(self) -> None:
         self.glprog.release()
@@ -199,6 +208,7 @@ class Renderer:
         self._view_proj: dict[str, np.ndarray] = {}
         self._light_views: dict[tuple[Any, ...], tuple[np.ndarray, np.ndarray]] = {}
         self._samplers: dict[tuple[str, str], Any] = {}
+        self._blanks: dict[str, Any] = {}
         #: the width each texture is uploaded at (see base_level)
         self.texture_sizes: dict[str, int] = {}
         self._image_textures: list[Any] = []
@@ -276,7 +286,13 @@ class Renderer:
             )
         except Exception as exc:  # moderngl.Error carries the driver's log
             raise ShaderBuildError(str(exc)) from None
-        return Program(prog, frozenset(name for name in prog))
+        members = frozenset(name for name in prog)
+        foreign = tuple(
+            (name, kind)
+            for kind, name in SAMPLER_DECL.findall(src)
+            if name in members and name not in TEXTURE_UNITS
+        )
+        return Program(prog, members, foreign)
 
     def analysis_program(self) -> Program:
         """The grader's G-buffer shader of this scene (see scenes/<exercise>/analysis.frag)."""
@@ -451,6 +467,9 @@ class Renderer:
             shadow_tex.use(location=TEXTURE_UNITS["shadowMap"])
         for name, unit in TEXTURE_UNITS.items():
             self._set(prog, name, unit)
+        for k, (name, kind) in enumerate(prog.foreign_samplers):
+            self._set(prog, name, FOREIGN_UNIT + k)
+            self._blank_texture(kind).use(location=FOREIGN_UNIT + k)
         bound = [
             self._sampler(state, mipmaps=name not in self._unfiltered).use(
                 location=TEXTURE_UNITS[name]
@@ -500,6 +519,21 @@ class Renderer:
             )
             self._samplers[key] = sampler
         return sampler
+
+    def _blank_texture(self, kind: str) -> Any:
+        """A black 1-texel texture of a sampler type (2D for the types we do not make)."""
+        if kind not in self._blanks:
+            ctx, black = self.ctx, bytes(16)
+            if kind == "samplerCube":
+                tex = ctx.texture_cube((1, 1), 4, black * 6, dtype="f4")
+            elif kind == "sampler3D":
+                tex = ctx.texture3d((1, 1, 1), 4, black, dtype="f4")
+            elif kind == "sampler2DArray":
+                tex = ctx.texture_array((1, 1, 1), 4, black, dtype="f4")
+            else:
+                tex = ctx.texture((1, 1), 4, black, dtype="f4")
+            self._blanks[kind] = self.res.add(tex)
+        return self._blanks[kind]
 
     def _sampler_clear(self, unit: int) -> None:
         for sampler in self._samplers.values():

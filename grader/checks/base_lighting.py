@@ -15,8 +15,9 @@ model puts a highlight are left out, so a kSpecular the shader ignores does not 
 - tone: an output curve (gamma correction, a tone map: grader.tone) bends all light; every
   other part, and every other check, measures the renders with it undone;
 - law: diffuse light where the right normal faces away from the light (half-Lambert, wrap
-  lighting), against the diffuse light where it faces the light; a wrong normal lights there
-  too, so this part relies on normal_map.
+  lighting), or light taken away there (an unclamped n.l whose negative values a saturate()
+  at the end hides from "negative"), against the diffuse light where it faces the light; a
+  wrong normal lights there too, so this part relies on normal_map;
 The worst one counts.
 """
 
@@ -60,7 +61,10 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     ref = next(iter(ev.refs.values()))
     light = np.array(ev.uniform("diffuse", "lightColor"), np.float32)
     sums = dict.fromkeys(
-        ("kd_e", "kd_m", "amb_e", "amb_m", "lin_e", "lin_m", "col_e", "col_n", "law_e", "law_m"),
+        (
+            *("kd_e", "kd_m", "amb_e", "amb_m", "lin_e", "lin_m", "col_e", "col_n"),
+            *("law_e", "law_neg", "law_m"),
+        ),
         0.0,
     )
     fit_a, fit_d = [], []
@@ -122,7 +126,9 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         s_d = p["s_dif"] - s_amb
         away = p["away"]
         if away.any() and (~away).any():
-            sums["law_e"] += float(np.abs(s_d[away]).mean())
+            there = s_d[away].mean(axis=-1)
+            sums["law_e"] += float(np.maximum(there, 0.0).mean())
+            sums["law_neg"] += float(np.maximum(-there, 0.0).mean())
             sums["law_m"] += float((p["r_dif"] - p["r_amb"])[~away & ~p["unlit"]].mean())
         predicted = s_amb * (ka2 / ka) + s_d * (kd2 / kd) * tint
         sums["lin_e"] += float(np.abs(p["s_sc"] - predicted).mean())
@@ -148,6 +154,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         "scaling": lin,
         "colour": col,
         "law": metrics.ratio(sums["law_e"], sums["law_m"]),
+        "law_negative": metrics.ratio(sums["law_neg"], sums["law_m"]),
     }
     worst = metrics.worst(parts, higher_is_better=False)
     value = parts[worst]
@@ -194,7 +201,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         {k: round(float(v), 4) for k, v in parts.items()} | {"kd_response": round(kd_response, 4)},
         hint,
         # light where the right normal faces away also comes from a wrong normal
-        needs=("normal_map",) if worst == "law" else (),
+        needs=("normal_map",) if worst in ("law", "law_negative") else (),
     )
 
 
@@ -242,6 +249,13 @@ def _explain(worst: str, a_rel: np.ndarray, d_rel: np.ndarray) -> tuple[str, str
             "half-Lambert or wrap law): there the Lambert factor is 0",
             "Use the template's Lambert factor: kDiffuse * max(dot(n, l), 0.0) * albedo * "
             "lightColor, not dot(n, l) * 0.5 + 0.5 or another law of your own.",
+        )
+    if worst == "law_negative":
+        return (
+            "where the surface faces away from the light the diffuse term takes light away "
+            "(an unclamped n.l, whose negative values the clamp at the end hides): there the "
+            "Lambert factor is 0 and only the ambient term remains",
+            "Clamp the Lambert factor: kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor.",
         )
     if worst == "tone":
         return (

@@ -434,12 +434,21 @@ def _first_type(toks: list[_Tok]) -> str:
 
 
 def _declarators(toks: list[_Tok]) -> list[tuple[str, list[_Tok]]]:
-    """(name, initialiser tokens) for 'a : SEM = 1, b[2] = {..}' (split at depth-0 commas)."""
+    """(name, initialiser tokens) for 'a : SEM = 1, b[2] = {..}' (split at depth-0 commas);
+    an annotation after the name ('float Bump <string UIName = "Bump";> = 1', FX Composer and
+    3ds Max) is skipped: its '=' and ';' are not the initialiser's."""
     out: list[tuple[str, list[_Tok]]] = []
     depth = 0
     part: list[_Tok] = []
     parts: list[list[_Tok]] = []
+    annotation = False
     for t in toks:
+        if annotation:
+            annotation = t.text != ">"
+            continue
+        if t.text == "<" and depth == 0 and not any(x.text == "=" for x in part):
+            annotation = True
+            continue
         if t.text in ("(", "{", "["):
             depth += 1
         elif t.text in (")", "}", "]"):

@@ -4,11 +4,11 @@ its default value (public effect files, issue 14)."""
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from edits import edited
 
 from grader.engine import Grader
 from grader.settings import Settings
@@ -16,15 +16,6 @@ from grader.settings import Settings
 ROOT = Path(__file__).resolve().parent.parent
 NM = ROOT / "grader/data/reference_shaders/normal_mapping_blinn.frag"
 FX = ROOT / "tests/corpus/normal-mapping/pass_hlsl_d3d9_blinn_mul_tbn.fx"
-
-
-def _edited(path: Path, *subs: tuple[str, str]) -> bytes:
-    src = path.read_text(encoding="utf-8")
-    for old, new in subs:
-        out = re.sub(old, new, src, count=1)
-        assert out != src, f"{old!r} not found"
-        src = out
-    return src.encode()
 
 
 @pytest.fixture(scope="module")
@@ -42,7 +33,7 @@ def test_a_cube_sampler_of_ones_own_leaves_the_render(graders: dict[str, Grader]
     """An environment map the grader does not bind (NVIDIA's bump-reflect material): left on
     texture unit 0 beside diffuseMap's 2D texture, every draw failed and the renders were
     black, which normal_map then passed with an error of 0."""
-    src = _edited(
+    src = edited(
         NM,
         (r"out vec4 fragColor;", "out vec4 fragColor;\nuniform samplerCube envMap;"),
         (
@@ -59,7 +50,7 @@ def test_a_cube_sampler_of_ones_own_leaves_the_render(graders: dict[str, Grader]
 def test_a_2d_sampler_of_ones_own_reads_black_not_the_diffuse_map(
     graders: dict[str, Grader],
 ) -> None:
-    src = _edited(
+    src = edited(
         NM,
         (r"out vec4 fragColor;", "out vec4 fragColor;\nuniform sampler2D glossMap;"),
         (
@@ -76,7 +67,7 @@ def test_a_2d_sampler_of_ones_own_reads_black_not_the_diffuse_map(
 def test_an_annotated_global_keeps_its_default(graders: dict[str, Grader]) -> None:
     """'float Gain <string UIName = "Gain";> = 1.0;' (FX Composer, 3ds Max): the annotation's
     '=' was taken for the initialiser, so Gain was 0 and the albedo black."""
-    src = _edited(
+    src = edited(
         FX,
         (
             r"float  kAmbient;",
@@ -98,7 +89,7 @@ def test_light_taken_away_where_the_surface_faces_away_is_named(graders: dict[st
     """An unclamped n.l hidden by a clamp at the end (RenderMonkey's stock bump shader): the
     diffuse term darkens the ambient on the side turned away; base_lighting says so, and
     normal_map (the normal is right) passes."""
-    src = _edited(
+    src = edited(
         NM,
         (r"max\(dot\(n, l\), 0\.0\)", "dot(n, l)"),
         (

@@ -3,11 +3,11 @@ they were, whatever else the shader does (issue 10: name the cause beside other 
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from edits import edited
 
 from grader.engine import Grader
 from grader.settings import Settings
@@ -26,15 +26,6 @@ EYE_AT_ORIGIN = (r"normalize\(eyePos - worldPos\)", "normalize(-worldPos)")
 VIEW_CONSTANT = (r"normalize\(eyePos - worldPos\)", "vec3(0.0, 0.0, 1.0)")
 OWN_DIFFUSE = (r"kDiffuse \* max", "0.6 * max")
 NO_SPECULAR = (r"ambient \+ diffuse \+ specular", "ambient + diffuse")
-
-
-def _edited(*subs: tuple[str, str]) -> bytes:
-    src = NM.read_text(encoding="utf-8")
-    for old, new in subs:
-        out = re.sub(old, new, src, count=1)
-        assert out != src, f"{old!r} not found"
-        src = out
-    return src.encode()
 
 
 @pytest.fixture(scope="module")
@@ -72,7 +63,7 @@ CASES = {
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_the_specular_check_finds_the_uniforms_a_shader_ignores(grader: Grader, name: str) -> None:
     edits, expected = CASES[name]
-    report = grader.grade(source=_edited(*edits), submission=f"{name}.frag").report
+    report = grader.grade(source=edited(NM, *edits), submission=f"{name}.frag").report
     spec = next(c for c in report.checks if c.id == "specular")
     found = set(spec.findings)
     assert found == expected, (

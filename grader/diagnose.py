@@ -307,16 +307,16 @@ class Diagnoser:
         for d, m in found:
             if d > NEAR_BEST * best + 1e-6:
                 break
-            moot = next((i for i, (_, k) in enumerate(named) if self._moot(k, m)), None)
+            moot = next((i for i, (_, k) in enumerate(named) if self.moot(k, m)), None)
             if moot is None:
                 named.append((d, m))
-            elif self._moot(m, named[moot][1]) and m.fits(code) > named[moot][1].fits(code):
+            elif self.moot(m, named[moot][1]) and m.fits(code) > named[moot][1].fits(code):
                 # the pictures cannot tell the two apart: the one whose premise the code
                 # shows (no highlight has no view vector to be wrong)
                 named[moot] = (d, m)
         return [_diagnosis(m, language, d, d_ref) for d, m in named][:MAX_NAMED]
 
-    def _moot(self, first: Mistake, second: Mistake) -> bool:
+    def moot(self, first: Mistake, second: Mistake) -> bool:
         """Whether making ``second`` besides ``first`` leaves ``first``'s picture (MOOT)."""
         pair = self._pair_of.get(frozenset((first.id, second.id)))
         if pair is None:  # never made together (one line): nothing says they exclude

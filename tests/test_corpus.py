@@ -159,3 +159,19 @@ def test_kit_verdict_is_the_live_one(graders: Any, kit_graders: Any, case: Case)
 
     assert verdict(mine) == verdict(live), f"kit {verdict(mine)}, live {verdict(live)}"
     assert abs(mine["score"] - live["score"]) <= 1, f"kit {mine['score']}, live {live['score']}"
+
+
+@pytest.mark.parametrize("exercise", EXERCISES)
+def test_no_report_names_two_mistakes_that_cannot_both_hold(graders: Any, exercise: str) -> None:
+    """Issue 14: a mistake that changes nothing once another is made (a lookup of any kind
+    where the depth units already put nothing in shadow) is not named beside it."""
+    diagnoser = graders[exercise].diagnoser()
+    by_id = {m.id: m for m in diagnoser.mistakes}
+    clashes = []
+    for case in (c for c in CASES if c.exercise == exercise and c.status == "graded"):
+        named = [d["id"] for d in grade(graders, case).get("diagnoses") or ()]
+        for i, a in enumerate(named):
+            for b in named[i + 1 :]:
+                if diagnoser.moot(by_id[a], by_id[b]) or diagnoser.moot(by_id[b], by_id[a]):
+                    clashes.append(f"{case.file.name}: {a} and {b}")
+    assert not clashes, f"named together though one is moot beside the other: {clashes}"

@@ -126,6 +126,7 @@ class Diagnoser:
             cache = paths.cache_dir() / f"diagnosis-{scene.exercise}-{key}.sga"
             self.names, self.stack = self._packed(cache)
         self.index = {n: i for i, n in enumerate(self.names)}
+        self._term_stack: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._pair_of = {
             frozenset((p.first.id, p.second.id)): f"pair:{p.id}"
             for p in self.pairs
@@ -203,13 +204,15 @@ class Diagnoser:
             )[self.cover]
         )
 
-    def distances(self, mine: np.ndarray) -> dict[str, float]:
+    def distances(self, mine: np.ndarray, *, fitted: bool = False) -> dict[str, float]:
         """Mean absolute difference over covered pixels, per known set (mistakes, references;
         pairs only of the PAIRS_OF nearest mistakes, or with one of the PAIRS_WITH nearest: a
         pair's two mistakes each explain part of the picture, so at least one is near on its
-        own, and comparing all pairs took 0.3 s)."""
+        own, and comparing all pairs took 0.3 s). ``fitted``: of the full renders with the
+        student's own gains fitted out (see the module doc)."""
+        measure = self._fitted if fitted else self._distances
         singles = [n for n in self.names if not n.startswith("pair:")]
-        dist = self._distances(mine, singles)
+        dist = measure(mine, singles)
         near = sorted((n for n in singles if not n.startswith("reference:")), key=dist.__getitem__)
         close, lead = set(near[:PAIRS_OF]), set(near[:PAIRS_WITH])
         wanted = [
@@ -218,7 +221,7 @@ class Diagnoser:
             if ({p.first.id, p.second.id} <= close or {p.first.id, p.second.id} & lead)
             and f"pair:{p.id}" in self.index
         ]
-        return dist | self._distances(mine, wanted)
+        return dist | measure(mine, wanted)
 
     def _distances(self, mine: np.ndarray, names: list[str]) -> dict[str, float]:
         if not names:
@@ -227,29 +230,45 @@ class Diagnoser:
         dist = np.abs(self.stack[rows] - mine[None]).sum(axis=-1) @ self.weights
         return {n: float(d) for n, d in zip(names, dist, strict=True)}
 
-    def fitted(self, mine: np.ndarray) -> dict[str, float]:
-        """Every known set's distance from the student's full renders once each term's gain
-        per channel (FIT_GAIN) is fitted: least squares, clipped, and never worse than the
-        gains of one (the plain full-render distance)."""
-        full = self.at["full"]
-        y = mine[full].astype(np.float32)  # (pixels, 3)
+    def _fitted(self, mine: np.ndarray, names: list[str]) -> dict[str, float]:
+        """Known sets' distances from the student's full renders once each term's gain per
+        channel (FIT_GAIN) is fitted: least squares, clipped, and never worse than the gains
+        of one (the plain full-render distance)."""
+        if not names:
+            return {}
+        rows = [self.index[n] for n in names]
+        y = mine[self.at["full"]].astype(np.float32)  # (pixels, 3)
         w = self.full_weights
-        f = self.stack[:, full].astype(np.float32)  # (sets, pixels, 3)
-        a = self.stack[:, self.at["ambient"]].astype(np.float32)
-        if self.scene.exercise == "normal-mapping":
-            terms = [a, self.stack[:, self.at["diffuse"]] - a, self.stack[:, self.at["specular"]]]
-        else:
-            terms = [a, f - a]
-        t = np.stack(terms, axis=1).astype(np.float32)  # (sets, terms, pixels, 3)
-        gram = np.einsum("nipc,njpc,p->ncij", t, t, w)
-        rhs = np.einsum("nipc,pc,p->nci", t, y, w)
-        eye = np.eye(t.shape[1], dtype=np.float32) * 1e-7
-        gain = np.linalg.solve(gram + eye, rhs[..., None])[..., 0]  # (sets, 3, terms)
-        gain = np.clip(gain, *FIT_GAIN)
-        model = np.einsum("nipc,nci->npc", t, gain)
-        fit = np.abs(model - y[None]).sum(axis=-1) @ w
+        f, t, tw = (x[rows] for x in self._terms())
+        yw = np.ascontiguousarray((y * np.sqrt(w)[:, None]).T)  # (channels, pixels)
+        gram = tw @ tw.transpose(0, 1, 3, 2)  # (sets, channels, terms, terms)
+        rhs = (tw @ yw[None, :, :, None])[..., 0]  # (sets, channels, terms)
+        eye = np.eye(t.shape[2], dtype=np.float32) * 1e-7
+        gain = np.clip(np.linalg.solve(gram + eye, rhs[..., None])[..., 0], *FIT_GAIN)
+        model = (gain[:, :, None, :] @ t)[:, :, 0, :]  # (sets, channels, pixels)
+        fit = np.abs(model - y.T[None]).sum(axis=1) @ w
         one = np.abs(f - y[None]).sum(axis=-1) @ w
-        return {n: float(min(d1, d2)) for n, d1, d2 in zip(self.names, fit, one, strict=True)}
+        return {n: float(min(d1, d2)) for n, d1, d2 in zip(names, fit, one, strict=True)}
+
+    def _terms(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The known sets' full renders (sets, pixels, 3), their terms as (sets, channels,
+        terms, pixels) and the terms weighed by the root of each pixel's weight, made once per
+        Diagnoser (student-independent: 0.3 s to lay out)."""
+        if self._term_stack is None:
+
+            def take(v: str) -> np.ndarray:
+                return self.stack[:, self.at[v]].astype(np.float32)
+
+            f, a = take("full"), take("ambient")
+            if self.scene.exercise == "normal-mapping":
+                terms = [a, take("diffuse") - a, take("specular")]
+            else:
+                terms = [a, f - a]
+            t = np.empty((len(self.names), 3, len(terms), f.shape[1]), np.float32)
+            for k, term in enumerate(terms):
+                t[:, :, k, :] = term.transpose(0, 2, 1)
+            self._term_stack = (f, t, t * np.sqrt(self.full_weights).astype(np.float32))
+        return self._term_stack
 
     def named(self, mistake_id: str, language: str) -> list[Diagnosis]:
         """One known mistake by name (the unchanged template is known without measuring)."""
@@ -280,7 +299,7 @@ class Diagnoser:
             return named
         # constants of the student's own may hide a mistake made besides them (not when the
         # whole picture matches a reference: then nothing is wrong but the weights)
-        return self._select(self.fitted(mine), failed, language, usable, code)
+        return self._select(self.distances(mine, fitted=True), failed, language, usable, code)
 
     def _select(
         self,

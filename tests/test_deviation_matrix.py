@@ -84,6 +84,29 @@ CLASSES = [
         _edit(NM, r"max\(dot\(n, l\), 0\.0\)", "pow(dot(n, l) * 0.5 + 0.5, 2.0)"),
         frozenset({"base_lighting"}),
     ),
+    # a light that falls off with the distance (opengl-tutorial's LightPower / d^2): the
+    # light's law, base_lighting's (and specular's where the highlight falls off too), not
+    # the normal's
+    Deviation(
+        "diffuse falls off as 1/d^2",
+        "normal-mapping",
+        _edit(
+            NM,
+            r"ambient \+ diffuse \+ specular",
+            "ambient + diffuse * 16.0 / pow(distance(lightPos, worldPos), 2.0) + specular",
+        ),
+        frozenset({"base_lighting"}),
+    ),
+    Deviation(
+        "diffuse and specular fall off as 1/d",
+        "normal-mapping",
+        _edit(
+            NM,
+            r"ambient \+ diffuse \+ specular",
+            "ambient + (diffuse + specular) * 4.0 / distance(lightPos, worldPos)",
+        ),
+        frozenset({"base_lighting", "specular"}),
+    ),
     Deviation(
         "literal specular weight",
         "normal-mapping",

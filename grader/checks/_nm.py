@@ -41,6 +41,17 @@ def shading(ev: Evidence, renders: RenderSet, pose: Pose) -> np.ndarray:
     return np.asarray(store[key])
 
 
+def distance(ev: Evidence, pose: Pose) -> np.ndarray:
+    """Each covered pixel's distance from the pose's light (the G-buffer's world position)."""
+
+    def make() -> np.ndarray:
+        at = ev.gbuffer[pose.name][..., :3][ev.covered(pose)]
+        light = np.array(pose.light, np.float32)
+        return np.asarray(np.linalg.norm(at - light[None], axis=-1), np.float32)
+
+    return np.asarray(ev.once(("distance", pose.name), make))
+
+
 def lambert(ev: Evidence, pose: Pose) -> np.ndarray | None:
     """The right normal's n.l, unclamped, on the covered pixels (the first reference's
     "lambert" analysis); None without it."""
@@ -141,6 +152,9 @@ HINGE_KNOTS = (0.05, 0.1, 0.2, 0.3, 0.5, 0.7)
 #: function of the right normal.
 BACK_KNOTS = (0.0, 0.25, 0.5)
 HINGES = tuple(f"H{t:g}" for t in HINGE_KNOTS) + tuple(f"B{u:g}" for u in BACK_KNOTS)
+#: The diffuse term under a light that falls off with the distance d (d0/d and (d0/d)^2, d0
+#: the pose's mean distance), for a fit that allows an attenuation of the student's own.
+FALLOFF = ("F1", "F2")
 
 
 def bases(ev: Evidence, ref_name: str, variant: str, pose: Pose) -> dict[str, np.ndarray]:
@@ -173,6 +187,10 @@ def hinges(ev: Evidence, ref_name: str, pose: Pose) -> dict[str, np.ndarray]:
         alb = np.maximum(albedo(ev, pose)[cov], 1e-3)
         nl = shading(ev, ev.reference(ref_name), pose)[cov][:, None]
         out = {f"H{t:g}": alb * np.maximum(t - nl, 0.0) for t in HINGE_KNOTS}
+        rel = distance(ev, pose) / max(float(np.mean(distance(ev, pose))), 1e-6)
+        d = bases(ev, ref_name, "diffuse", pose)["D"]
+        for k, name in enumerate(FALLOFF, start=1):
+            out[name] = d / (rel**k)[:, None]
         unclamped = lambert(ev, pose)
         for u in BACK_KNOTS:  # without the analysis (an older kit): no such term (weight 0)
             out[f"B{u:g}"] = (

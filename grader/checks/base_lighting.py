@@ -50,6 +50,14 @@ KD_RESPONSE_MIN = 0.5
 #: Where the right normal's n.l (unclamped) is below this, the Lambert factor is 0: clearly
 #: turned away, so that filtering at the terminator does not count.
 AWAY = -0.2
+#: The falloff is looked for where normal_map's value without it is above this (the shading
+#: is not plainly the right normal's) ...
+FALLOFF_LOOKED_FOR = 0.15
+#: ... and found where the fit with it leaves at most this share of that value and at most
+#: FALLOFF_MATCHES of the template's error: with the falloff the shading is plainly the right
+#: normal's (a normal wrong on one face keeps its error there, falloff or not).
+FALLOFF_EXPLAINS = 0.5
+FALLOFF_MATCHES = 0.2
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
@@ -155,6 +163,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         "colour": col,
         "law": metrics.ratio(sums["law_e"], sums["law_m"]),
         "law_negative": metrics.ratio(sums["law_neg"], sums["law_m"]),
+        "falloff": _falloff(ev),
     }
     worst = metrics.worst(parts, higher_is_better=False)
     value = parts[worst]
@@ -205,6 +214,20 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     )
 
 
+def _falloff(ev: Evidence) -> float:
+    """The share of normal_map's residual that a light falling off with the distance explains,
+    where it explains most of it (0 otherwise)."""
+    from grader.checks import normal_map
+
+    without = normal_map.judge(ev, next(iter(ev.refs)))[0]
+    if without <= FALLOFF_LOOKED_FOR:
+        return 0.0
+    _, with_falloff = normal_map.falloff(ev)
+    share = 1.0 - with_falloff / without
+    found = with_falloff <= min(FALLOFF_EXPLAINS * without, FALLOFF_MATCHES)
+    return share if found else 0.0
+
+
 def _away(ev: Evidence, pose: Pose, keep: np.ndarray) -> np.ndarray:
     """Of the covered pixels outside the highlight, those where the right normal faces away
     from the light (AWAY); none without the reference's "lambert" analysis."""
@@ -249,6 +272,13 @@ def _explain(worst: str, a_rel: np.ndarray, d_rel: np.ndarray) -> tuple[str, str
             "half-Lambert or wrap law): there the Lambert factor is 0",
             "Use the template's Lambert factor: kDiffuse * max(dot(n, l), 0.0) * albedo * "
             "lightColor, not dot(n, l) * 0.5 + 0.5 or another law of your own.",
+        )
+    if worst == "falloff":
+        return (
+            "the light falls off with the distance from it (an attenuation of your own, such "
+            "as 1 / d or 1 / d^2): the lab's light has none",
+            "Leave the attenuation out: kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor, "
+            "with no factor of the distance.",
         )
     if worst == "law_negative":
         return (

@@ -35,6 +35,12 @@ HINT_HLSL = (
 #: The reference's terms, and functions of its Lambert factor (see _nm.HINGES): the shading
 #: must follow the right normal, not the template's diffuse law.
 USE = _nm.BASES + _nm.HINGES
+#: ... and for the student's side also the diffuse term under a light that falls off with the
+#: distance (opengl-tutorial's LightPower / d^2, a course's intensity / d): not the normal's
+#: business. The template's residual, the scale, stays the one without them: with them the
+#: template's flat shading would explain more of the relief too.
+USE_FALLOFF = USE + _nm.FALLOFF
+FALLOFF_MARK = " with a falloff"
 #: The residual is judged at the scale of the relief (a brick's bevel spans several pixels),
 #: not of single texels: how a texel is filtered (nearest, linear, mip level, texelFetch) is
 #: not the student's mistake, a wrong frame or decode is, and it is smooth over many pixels.
@@ -59,22 +65,24 @@ FACE_PIXELS = 300
 FACE_CONTRAST = 0.25
 
 
-def _residual(ev: Evidence, renders: RenderSet, pose: Pose, model: str) -> np.ndarray:
+def _residual(
+    ev: Evidence, renders: RenderSet, pose: Pose, model: str, use: tuple[str, ...] = USE
+) -> np.ndarray:
     """Per covered pixel: the absolute colour the fit to ``model`` leaves over, at the
     relief's scale; NaN where a highlight is (left out) or among the largest (1 - KEEP)."""
     cov = ev.covered(pose)
-    _, obs, fitted = _nm.fit(ev, renders, "diffuse", pose, model, USE)
+    _, obs, fitted = _nm.fit(ev, renders, "diffuse", pose, model, use)
     out = np.full(len(obs), np.nan, np.float32)
     if not len(obs):
         return out
     res = np.zeros(cov.shape, np.float32)
     res[cov] = (obs - fitted).mean(axis=-1)
     smooth = np.abs(metrics.blur_masked(res, cov, RELIEF_SIGMA_PX)[cov])
-    use = np.flatnonzero(~_nm.highlight_pixels(ev, pose, cov, RELIEF_HIGHLIGHT))
-    if not len(use):
+    outside = np.flatnonzero(~_nm.highlight_pixels(ev, pose, cov, RELIEF_HIGHLIGHT))
+    if not len(outside):
         return out
-    k = max(1, int(KEEP * len(use)))
-    kept = use[np.argpartition(smooth[use], k - 1)[:k]] if k < len(use) else use
+    k = max(1, int(KEEP * len(outside)))
+    kept = outside[np.argpartition(smooth[outside], k - 1)[:k]] if k < len(outside) else outside
     out[kept] = smooth[kept]
     return out
 
@@ -103,7 +111,14 @@ def _models(ev: Evidence) -> list[str]:
     return [first, *(n for n in ev.readings if n.startswith(f"{first}, "))]
 
 
-def measure(ev: Evidence, params: dict[str, float]) -> Measure:
+def judge(ev: Evidence, model: str, use: tuple[str, ...] = USE) -> tuple[float, float, int]:
+    """The student's residual against ``model`` fitted with the terms ``use``, relative to the
+    template's: (the value: overall or the worst judged face's, the overall one, that face),
+    once per student."""
+    key = ("nm_judge", model, use)
+    if key in ev.cache:
+        found: tuple[float, float, int] = ev.cache[key]
+        return found
     first = next(iter(ev.refs))
 
     def template() -> tuple[float, np.ndarray]:
@@ -113,21 +128,32 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     mean_t = faces_t[0] / np.maximum(faces_t[1], 1)
     overall_t = faces_t[0].sum() / max(faces_t[1].sum(), 1)
     judged = (faces_t[1] >= FACE_PIXELS) & (mean_t >= FACE_CONTRAST * overall_t)
+    res = {p.name: _residual(ev, ev.student, p, model, use) for p in ev.canonical}
+    err_s, faces_s = _sums(ev, res)
+    mean_s = faces_s[0] / np.maximum(faces_s[1], 1)
+    ratios = np.where(judged, mean_s / np.maximum(mean_t, 1e-12), 0.0)
+    worst = int(np.argmax(ratios))
+    overall = metrics.ratio(err_s, err_t)
+    ev.cache[key] = out = (max(overall, float(ratios[worst])), overall, worst)
+    return out
 
-    def judge(model: str) -> tuple[float, float, int]:
-        res = {p.name: _residual(ev, ev.student, p, model) for p in ev.canonical}
-        err_s, faces_s = _sums(ev, res)
-        mean_s = faces_s[0] / np.maximum(faces_s[1], 1)
-        ratios = np.where(judged, mean_s / np.maximum(mean_t, 1e-12), 0.0)
-        worst = int(np.argmax(ratios))
-        overall = metrics.ratio(err_s, err_t)
-        return max(overall, float(ratios[worst])), overall, worst
 
+def falloff(ev: Evidence) -> tuple[float, float]:
+    """normal_map's value against the first reference without and with a falloff of the
+    light's own in the fit (base_lighting's "falloff": the right normal under such a light)."""
+    first = next(iter(ev.refs))
+    return judge(ev, first)[0], judge(ev, first, USE_FALLOFF)[0]
+
+
+def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     results = {}
     for model in _models(ev):
-        results[model] = judge(model)
+        results[model] = judge(ev, model)
         if results[model][0] <= 0.5 * params["pass"]:
             break  # clearly the reference's shading: the readings cannot do better enough
+    if min(r[0] for r in results.values()) > params["pass"]:  # a light that falls off?
+        first_model = _models(ev)[0]
+        results[f"{first_model}{FALLOFF_MARK}"] = judge(ev, first_model, USE_FALLOFF)
     model_used = min(results, key=lambda m: results[m][0])
     value, overall, worst = results[model_used]
     face = _nm.FACE_NAMES[worst]
@@ -152,6 +178,11 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     return Measure(
         value,
         msg,
-        {"reference": model_used, "overall": round(overall, 4), "worst_face": face},
+        {
+            "reference": model_used.removesuffix(FALLOFF_MARK),
+            "falloff": model_used.endswith(FALLOFF_MARK),
+            "overall": round(overall, 4),
+            "worst_face": face,
+        },
         needs=("base_lighting",) if negative else (),
     )

@@ -283,8 +283,9 @@ class Grader:
             # (past the renderer's loop limit the render is cut short: no mistake explains it)
             t = time.perf_counter()
             # a known mistake explains checks that fail on their own, not those it left
-            # unmeasured (no specular yet is not a wrong view vector)
-            own = {c.id for c in results if c.state == "failed"}
+            # unmeasured (no specular yet is not a wrong view vector), nor those whose failure
+            # the check's own findings explain (a constant exponent is not a wrong view vector)
+            own = {c.id for c in results if c.state == "failed" and not c.findings}
             passed = frozenset(c.id for c in results if c.passed)
             diagnoses = self.diagnoser().diagnose(
                 prepared, own, sub.language, tone=ev.tone, passed=passed

@@ -50,6 +50,10 @@ RESPONSES = {
     "kSpecular": ("specular_half", "specular-without-kspecular"),
     "shininess": ("specular_sharp", "shininess-ignored"),
 }
+RESPONSE_HINTS = {
+    "kSpecular": "Multiply the highlight by the uniform kSpecular (not a constant of your own).",
+    "shininess": "Use the uniform shininess as the exponent: pow(max(dot(n, h), 0.0), shininess).",
+}
 #: Changing a uniform changes the student's render by less than this share of the reference's
 #: change: the shader does not use it (a constant changes it by exactly 0; a student's own
 #: highlight that uses it changes it by a share near its own strength).
@@ -273,6 +277,16 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         hint = "Multiply the highlight by the uniform kSpecular (not a constant of your own)."
     else:
         msg = f"specular term differs from both reference models (best: {best}, error {value:.2f})"
+    if ignored and value > params["pass"]:
+        # a uniform the highlight ignores is this check's own finding, measured on the
+        # student's renders alone: it holds whatever the normal, so it is not normal_map's
+        names = " and ".join(ignored)
+        msg = (
+            f"the highlight does not use {names}: changing {'them' if len(ignored) > 1 else 'it'} "
+            f"leaves the highlight as it was; {msg}"
+        )
+        hint = " ".join(RESPONSE_HINTS[u] for u in ignored)
+        needs = ()
     return Measure(
         value,
         msg,

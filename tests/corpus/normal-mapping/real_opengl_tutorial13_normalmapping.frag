@@ -1,5 +1,4 @@
 // expect: fail
-// known: specular is reported not measured because normal_map failed (the tutorial flips uv.y), where this header expects it to fail on its own; the constants are named (shininess-ignored and specular-without-kspecular, measured by the specular check)
 // fails-exactly: base_lighting, normal_map, specular, image_match
 // diagnosis: shininess-ignored, specular-without-kspecular
 // source: opengl-tutorial.org tutorial 13, tutorial13_normal_mapping/NormalMapping.fragmentshader (github.com/opengl-tutorials/ogl) — whole shader, renamed only: UV->uv, Position_worldspace->worldPos, LightPosition_worldspace->lightPos, LightDirection_tangentspace->lightDirTS, EyeDirection_tangentspace->viewDirTS, DiffuseTextureSampler->diffuseMap, NormalTextureSampler->normalMap, SpecularTextureSampler->diffuseMap (no specular map here); kept: LightPower 40 / distance^2, 0.1 ambient, Phong exponent 5, the vec2(UV.x, -UV.y) flip for its TGA normal map, out vec3 color

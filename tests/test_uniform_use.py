@@ -82,3 +82,16 @@ def test_the_reference_uses_every_uniform(grader: Grader) -> None:
         x = spec.metrics[f"{uniform}_response"]
         assert abs(x - 1.0) < 0.01, f"the reference's own {uniform} response is {x}, not 1"
     assert not spec.findings and not report.diagnoses
+
+
+def test_an_ignored_uniform_is_the_specular_checks_own_failure_whatever_the_normal(
+    grader: Grader,
+) -> None:
+    """With the normal wrong too (green flipped), specular is not 'not measured because of
+    normal_map': a constant exponent is measured on the student's renders alone."""
+    report = grader.grade(source=edited(NM, OWN_EXPONENT, GREEN), submission="g.frag").report
+    checks = {c.id: c for c in report.checks}
+    assert checks["normal_map"].state == "failed", checks["normal_map"].message
+    spec = checks["specular"]
+    assert spec.state == "failed", f"specular {spec.state}: {spec.message[:160]}"
+    assert "shininess" in spec.hint and "does not use shininess" in spec.message, spec.message

@@ -187,10 +187,6 @@ def hinges(ev: Evidence, ref_name: str, pose: Pose) -> dict[str, np.ndarray]:
         alb = np.maximum(albedo(ev, pose)[cov], 1e-3)
         nl = shading(ev, ev.reference(ref_name), pose)[cov][:, None]
         out = {f"H{t:g}": alb * np.maximum(t - nl, 0.0) for t in HINGE_KNOTS}
-        rel = distance(ev, pose) / max(float(np.mean(distance(ev, pose))), 1e-6)
-        d = bases(ev, ref_name, "diffuse", pose)["D"]
-        for k, name in enumerate(FALLOFF, start=1):
-            out[name] = d / (rel**k)[:, None]
         unclamped = lambert(ev, pose)
         for u in BACK_KNOTS:  # without the analysis (an older kit): no such term (weight 0)
             out[f"B{u:g}"] = (
@@ -201,6 +197,18 @@ def hinges(ev: Evidence, ref_name: str, pose: Pose) -> dict[str, np.ndarray]:
         return out
 
     return dict(ev.once(("hinges", ref_name, pose.name), make))
+
+
+def falloff_terms(ev: Evidence, ref_name: str, pose: Pose) -> dict[str, np.ndarray]:
+    """The FALLOFF terms of a reference at a pose: its diffuse term times (d0/d)^k."""
+
+    def make() -> dict[str, np.ndarray]:
+        d = distance(ev, pose)
+        rel = d / max(float(np.mean(d)), 1e-6)
+        diffuse = bases(ev, ref_name, "diffuse", pose)["D"]
+        return {name: diffuse / (rel**k)[:, None] for k, name in enumerate(FALLOFF, start=1)}
+
+    return dict(ev.once(("falloff", ref_name, pose.name), make))
 
 
 def _design(
@@ -214,6 +222,8 @@ def _design(
         b = bases(ev, ref_name, variant, pose)
         if set(use) & set(HINGES):
             b |= hinges(ev, ref_name, pose)
+        if set(use) & set(FALLOFF):
+            b |= falloff_terms(ev, ref_name, pose)
         x = np.stack([b[k].T for k in use], axis=-1).astype(np.float64)  # (3, n, k)
         sel = lit_mask(ev, pose)[ev.covered(pose)] if lit_only else np.ones(x.shape[1], bool)
         xs = np.ascontiguousarray(x[:, sel]) if lit_only else x

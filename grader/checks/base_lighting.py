@@ -18,6 +18,10 @@ model puts a highlight are left out, so a kSpecular the shader ignores does not 
   lighting), or light taken away there (an unclamped n.l whose negative values a saturate()
   at the end hides from "negative"), against the diffuse light where it faces the light; a
   wrong normal lights there too, so this part relies on normal_map;
+- falloff: the light falls off with the distance (an attenuation of the student's own): the
+  student's shading is the right normal's once normal_map's fit may also weigh the diffuse
+  term by 1/d and 1/d^2 (normal_map.USE_FALLOFF), and not without; the share of the residual
+  the falloff explains counts. A wrong normal is not explained by it, so it needs no normal.
 The worst one counts.
 """
 
@@ -26,7 +30,7 @@ from __future__ import annotations
 import numpy as np
 
 from grader import metrics
-from grader.checks import Evidence, Measure, _nm
+from grader.checks import Evidence, Measure, _nm, normal_map
 from grader.scene import Pose
 
 HIGHER_IS_BETTER = False
@@ -217,12 +221,11 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
 def _falloff(ev: Evidence) -> float:
     """The share of normal_map's residual that a light falling off with the distance explains,
     where it explains most of it (0 otherwise)."""
-    from grader.checks import normal_map
-
-    without = normal_map.judge(ev, next(iter(ev.refs)))[0]
+    first = next(iter(ev.refs))
+    without = normal_map.judge(ev, first)[0]
     if without <= FALLOFF_LOOKED_FOR:
         return 0.0
-    _, with_falloff = normal_map.falloff(ev)
+    with_falloff = normal_map.judge(ev, first, normal_map.USE_FALLOFF)[0]
     share = 1.0 - with_falloff / without
     found = with_falloff <= min(FALLOFF_EXPLAINS * without, FALLOFF_MATCHES)
     return share if found else 0.0

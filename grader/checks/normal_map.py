@@ -138,13 +138,6 @@ def judge(ev: Evidence, model: str, use: tuple[str, ...] = USE) -> tuple[float, 
     return out
 
 
-def falloff(ev: Evidence) -> tuple[float, float]:
-    """normal_map's value against the first reference without and with a falloff of the
-    light's own in the fit (base_lighting's "falloff": the right normal under such a light)."""
-    first = next(iter(ev.refs))
-    return judge(ev, first)[0], judge(ev, first, USE_FALLOFF)[0]
-
-
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     results = {}
     for model in _models(ev):

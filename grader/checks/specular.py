@@ -252,7 +252,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             f"the highlight matches at the default shininess but not at another (relative error "
             f"{r['specular2']:.2f}): shininess is not used as the exponent"
         )
-        hint = "Use the uniform shininess as the exponent: pow(max(dot(n, h), 0.0), shininess)."
+        hint = RESPONSE_HINTS["shininess"]
     elif max(r["specular"], r["specular2"]) <= params["pass"] and (
         max(abs(r[f"{v}_pose_weight"] - 1.0) for v in VARIANTS)
         > max(abs(np.mean(w) - 1.0) for w in (w1, w2)) + 0.1
@@ -274,7 +274,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             f"reference's at kSpecular = {ev.uniform('specular', 'kSpecular'):g}, "
             f"{np.mean(w2):.2f} at {ev.uniform('specular2', 'kSpecular'):g})"
         )
-        hint = "Multiply the highlight by the uniform kSpecular (not a constant of your own)."
+        hint = RESPONSE_HINTS["kSpecular"]
     else:
         msg = f"specular term differs from both reference models (best: {best}, error {value:.2f})"
     if ignored and value > params["pass"]:

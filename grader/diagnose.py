@@ -18,7 +18,6 @@ gain may remove it.
 from __future__ import annotations
 
 import json
-import re
 from pathlib import Path
 
 import numpy as np
@@ -33,6 +32,7 @@ from grader.references import reference_files, render_set
 from grader.render import Renderer, ShaderBuildError
 from grader.report.model import Diagnosis
 from grader.scene import Pose, Scene
+from grader.shaders import strip_comments
 from grader.tone import ToneCurve
 
 #: Which isolation variants the distances use: the full image, and for normal mapping the
@@ -293,7 +293,7 @@ class Diagnoser:
             for m in self.mistakes
             if (not m.language or m.language == language) and not set(m.checks) & passed
         ]
-        code = _COMMENT.sub(" ", prepared.glsl)
+        code = strip_comments(prepared.glsl)
         named = self._select(dist, failed, language, usable, code)
         if named or "image_match" not in failed:
             return named
@@ -377,9 +377,6 @@ class Diagnoser:
         if d >= NEARER_THAN_REFERENCE * d_ref or d >= PAIR_NEARER * single:
             return []
         return [_diagnosis(m, language, d, d_ref) for m in (p.first, p.second)]
-
-
-_COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
 
 
 def _diagnosis(m: Mistake, language: str, d: float, d_ref: float) -> Diagnosis:

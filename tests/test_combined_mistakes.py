@@ -6,11 +6,11 @@ mistake files, so the test does not grade the library against itself.
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 from typing import Any
 
 import pytest
+from edits import edited
 
 from grader.engine import Grader
 from grader.mistakes import MARK, combine, load_mistakes, pairs
@@ -20,12 +20,7 @@ REFS = Path(__file__).resolve().parent.parent / "grader" / "data" / "reference_s
 
 
 def _edits(file: str, *subs: tuple[str, str]) -> str:
-    src = (REFS / file).read_text(encoding="utf-8")
-    for old, new in subs:
-        out = re.sub(old, new, src, count=1)
-        assert out != src, f"{old!r} not found in {file}"
-        src = out
-    return src
+    return edited(REFS / file, *subs).decode()
 
 
 SM, NM = "shadow_mapping.frag", "normal_mapping_blinn.frag"

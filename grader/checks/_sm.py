@@ -10,7 +10,9 @@ holds nothing (variant ``lit``) is what each point would get unshadowed, and the
 kDiffuse = 0 (``ambient``) what it gets in shadow. A gamma curve, a literal light colour or a
 halved light changes both the same way, so it never reads as a shadow or as acne. Where the
 student's own ambient render is not usable (kDiffuse ignored: it still holds the direct light),
-the ambient share of the reference stands in for it, pixel by pixel.
+their render with the light where it reaches no point (``unlit``: below the floor, aimed away)
+is; where that too still holds their light (a light of the shader's own), the ambient share of
+the reference stands in for it, pixel by pixel.
 """
 
 from __future__ import annotations
@@ -48,6 +50,8 @@ class Masks:
     student_shadow: np.ndarray  # cone & darkening > STUDENT_SHADOW
     own_ambient: np.ndarray  # the student's ambient term, luminance (see the module's docstring)
     ambient_usable: np.ndarray  # where own_ambient is their kDiffuse = 0 render itself
+    #: the student's ambient term in colour where a render of theirs gives it (NaN elsewhere)
+    ambient_rgb: np.ndarray
 
 
 def unshadowed(ev: Evidence, pose: Pose) -> np.ndarray:
@@ -113,12 +117,20 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
         f = ev.once(("sm_masks", pose.name), lambda: _reference_masks(ev, pose))
         own = metrics.luminance(unshadowed(ev, pose))
         full = metrics.luminance(ev.student.at("full", pose))
-        amb = metrics.luminance(ev.student.at("ambient", pose))
+        amb_rgb = ev.student.at("ambient", pose)[..., :3]
+        unlit_rgb = ev.student.at("unlit", pose)[..., :3]
+        amb, unlit = metrics.luminance(amb_rgb), metrics.luminance(unlit_rgb)
         # the student's ambient term: their kDiffuse = 0 render, unless that still holds about
-        # all of their light (a constant in place of kDiffuse); then the reference's share
+        # all of their light (a constant in place of kDiffuse); then their render with no
+        # direct light, unless that does too; then the reference's share
         estimated = own * (1.0 - f["direct_share"])
-        usable = (own - amb) >= 0.5 * own * f["direct_share"]
-        own_ambient = np.where(usable, amb, estimated)
+        half = 0.5 * own * f["direct_share"]
+        usable = (own - amb) >= half
+        usable_unlit = ~usable & ((own - unlit) >= half)
+        own_ambient = np.where(usable, amb, np.where(usable_unlit, unlit, estimated))
+        ambient_rgb = np.where(
+            usable[..., None], amb_rgb, np.where(usable_unlit[..., None], unlit_rgb, np.nan)
+        )
         direct = np.maximum(own - own_ambient, 1e-3)
         darkening = np.where(own > 1e-4, (own - full) / direct, 0.0)
         ev.cache[key] = Masks(
@@ -133,6 +145,7 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
             student_shadow=f["cone"] & (darkening > STUDENT_SHADOW),
             own_ambient=np.asarray(own_ambient, np.float32),
             ambient_usable=np.asarray(usable, bool),
+            ambient_rgb=np.asarray(ambient_rgb, np.float32),
         )
     m: Masks = ev.cache[key]
     return m

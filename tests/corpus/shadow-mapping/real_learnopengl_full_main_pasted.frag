@@ -1,5 +1,4 @@
 // expect: fail
-// known: shadow_ambient_only fails on its own: the shader's constants keep light in its kDiffuse = 0 render, and the reference-share estimate of its ambient is off by more than the threshold; spotlight-dropped is not named
 // fails-exactly: spotlight, image_match
 // diagnosis: spotlight-dropped
 // source: LearnOpenGL, src/5.advanced_lighting/3.1.3.shadow_mapping/3.1.3.shadow_mapping.fs (github.com/JoeyDeVries/LearnOpenGL) — the whole shader, renamed only: fs_in.FragPos->worldPos, fs_in.Normal->worldNormal, fs_in.TexCoords->uv, fs_in.FragPosLightSpace->lightClipPos, diffuseTexture->diffuseMap; its currentDepth mapped to the lab's depth (projCoords.z -> viewPosLight.z / xMaxDepth); kept: the local lightColor = vec3(0.3), ambient 0.3 * color, Blinn-Phong exponent 64 with "uniform vec3 viewPos" (this exercise has no camera uniform: the grader leaves it 0), no spotlight cone, (ambient + (1.0 - shadow) * (diffuse + specular)) * color

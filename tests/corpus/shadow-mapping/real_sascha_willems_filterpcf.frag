@@ -1,5 +1,4 @@
 // expect: fail
-// known: only spotlight-dropped is named: the pair with shadow-darkens-ambient is no nearer than spotlight-dropped alone (mean differences 0.090 and 0.087), the PCF edge hides the darker ambient
 // fails-exactly: spotlight, shadow_ambient_only, image_match
 // diagnosis: spotlight-dropped, shadow-darkens-ambient
 // source: Sascha Willems, Vulkan examples, shaders/glsl/shadowmapping/scene.frag + the biasMat of scene.vert (github.com/SaschaWillems/Vulkan) — renamed only: inNormal->worldNormal, inLightVec->lightPos - worldPos, inViewVec->-worldPos (its -pos.xyz), inColor (the model's vertex colour)->the diffuseMap colour, inShadowCoord->biasMat * lightClipPos with its z replaced by the lab's depth (viewPosLight.z / xMaxDepth, times w so that the divide by w gives it); its textureProj() helper renamed shadowProj() (GLSL 3.30 does not let a shader overload a built-in); the enablePCF specialization constant set to 1; kept: #define ambient 0.1, shadow = ambient, 3x3 filterPCF with textureSize and scale 1.5, no bias, diffuse = max(dot(N, L), ambient) * color, output diffuse * shadow

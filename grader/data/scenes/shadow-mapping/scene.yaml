@@ -42,11 +42,15 @@ variants:
   lit: {shadow_map: empty}
   lit_occluded: {shadow_map: occluded}
   ambient: {kDiffuse: 0.0, shadow_map: empty}
+  # no direct light anywhere, whatever constants the shader uses in place of kDiffuse: the
+  # light far below the floor, aimed down (every surface faces away from it, every point is
+  # outside its cone); what is left is the student's own ambient term
+  unlit: {lightPos: [0.0, -1000.0, 0.0], lightDir: [0.0, -1.0, 0.0], shadow_map: empty}
   scaled: {kAmbient: 0.35, kDiffuse: 0.6, lightColor: [1.0, 0.8, 0.55]}
   # the student's own ambient term under the tinted light of "scaled": shadowed points must
   # equal it there too (under a white light kAmbient * albedo * lightColor looks right)
   scaled_ambient: {kAmbient: 0.35, kDiffuse: 0.0, lightColor: [1.0, 0.8, 0.55], shadow_map: empty}
-stress_variants: [full, lit, lit_occluded, ambient]
+stress_variants: [full, lit, lit_occluded, ambient, unlit]
 
 light:
   cone_outer: 34.0             # half angle in degrees: spotCosOuter = cos(34°)

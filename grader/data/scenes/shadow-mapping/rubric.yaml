@@ -7,6 +7,6 @@ checks:
   spotlight:           {weight: 10, pass: 0.007, zero: 0.3, required: true}
   shadows_present:     {weight: 15, pass: 0.6, zero: 0.2, required: true}
   shadow_placement:    {weight: 25, pass: 0.95, zero: 0.5, required: true}
-  shadow_ambient_only: {weight: 15, pass: 0.03, zero: 0.3, required: true}
+  shadow_ambient_only: {weight: 15, pass: 0.02, zero: 0.3, required: true}
   no_acne:             {weight: 10, pass: 0.01, zero: 0.1, required: true}
   image_match:         {weight: 10, pass: 0.98, zero: 0.8}

@@ -273,6 +273,22 @@ CLASSES = [
         _edit(SM, r"kDiffuse \*", "0.8 *"),
         frozenset({"spotlight"}),
     ),
+    Deviation(
+        "literal ambient weight (in shadow too)",
+        "shadow-mapping",
+        _edit(SM, r"kAmbient \*", "0.3 *"),
+        frozenset({"spotlight"}),
+    ),
+    # LearnOpenGL's style: the whole light in constants of the shader's own, no kAmbient,
+    # kDiffuse or lightColor; its shadow is still its own ambient light
+    Deviation(
+        "the light in constants of its own",
+        "shadow-mapping",
+        _edit(SM, r"kAmbient \* albedo;", "0.3 * albedo;")
+        .replace("kDiffuse *", "0.6 *")
+        .replace("* albedo * lightColor;", "* albedo;"),
+        frozenset({"spotlight"}),
+    ),
 ]
 MISTAKES = [
     Deviation(f"mistake {m.id}", ex, m.source, frozenset(m.checks) - {"image_match"}, mistake=m.id)

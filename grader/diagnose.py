@@ -13,6 +13,10 @@ made besides them. Each candidate's full render is fitted as a sum of its own te
 diffuse, specular; for shadow mapping ambient and the rest), each with a gain per colour
 channel within FIT_GAIN: a term left out (the ambient, the highlight) is not a weight, so no
 gain may remove it.
+
+A check that failed on its own and that no named mistake explains gets its own mistakes
+compared on the render of its feature alone (FEATURES: normal_map's diffuse term), so that a
+deviation elsewhere does not hide the mistake in it.
 """
 
 from __future__ import annotations
@@ -47,6 +51,17 @@ VARIANTS = {
 TERMS = {
     "normal-mapping": ("ambient", "diffuse", "specular"),
     "shadow-mapping": ("ambient",),
+}
+#: The render that shows one check's feature alone (one variant, less another): when that
+#: check failed on its own and no mistake named explains it, its known mistakes are compared on
+#: that render alone, so that a deviation elsewhere (a highlight tinted by the texture, a light
+#: colour of the student's own on the ambient) does not hide a mistake in this feature. Not the
+#: highlight: a highlight the texture darkens is nearer no highlight than the reference's, so
+#: "the specular term is missing" would be named beside the pow() that makes it (RenderMonkey's
+#: specular map); the specular check measures its uniforms directly instead.
+FEATURES: dict[str, dict[str, tuple[str, str | None]]] = {
+    "normal-mapping": {"normal_map": ("diffuse", "ambient")},
+    "shadow-mapping": {},
 }
 #: A fitted term's gain per channel: a constant of the student's own within these factors of
 #: the uniform's value is their own weight; outside, a term is missing or another one.
@@ -91,7 +106,11 @@ class Diagnoser:
         self.mistakes = mistakes
         self.pairs: tuple[Pair, ...] = stored.pairs(mistakes) if stored else pairs(mistakes)
         self.variants = VARIANTS[scene.exercise]
-        rendered = tuple(dict.fromkeys(self.variants + TERMS[scene.exercise]))
+        self.features = FEATURES[scene.exercise]
+        less = tuple(m for _, m in self.features.values() if m)
+        #: the student's renders: those compared, and those a feature's render subtracts
+        self.student_variants = tuple(dict.fromkeys(self.variants + less))
+        rendered = tuple(dict.fromkeys(self.variants + TERMS[scene.exercise] + less))
         self.rendered = rendered
         self.keys = [(v, p.name) for p in canonical for v in rendered]
         if stored is not None:
@@ -189,7 +208,7 @@ class Diagnoser:
                 self.scene,
                 self.canonical,
                 d3d=prepared.d3d,
-                variants=self.variants,
+                variants=self.student_variants,
                 stress=False,
                 samplers=prepared.sampler_states,
             )
@@ -197,7 +216,7 @@ class Diagnoser:
             self.r.release_program(prog)
         if tone is not None:
             student = tone.undo(student)
-        blank = np.zeros((*self.cover.shape[1:], 3), np.float32)  # terms' renders: not compared
+        blank = np.zeros((*self.cover.shape[1:], 3), np.float32)  # not rendered: not compared
         return np.asarray(
             np.stack(
                 [metrics.finite(student[k])[..., :3] if k in student else blank for k in self.keys]
@@ -228,6 +247,23 @@ class Diagnoser:
             return {}
         rows = [self.index[n] for n in names]
         dist = np.abs(self.stack[rows] - mine[None]).sum(axis=-1) @ self.weights
+        return {n: float(d) for n, d in zip(names, dist, strict=True)}
+
+    def feature_distances(self, mine: np.ndarray, check: str) -> dict[str, float]:
+        """Mean absolute difference of the render that shows ``check``'s feature alone
+        (FEATURES), per known single set."""
+        variant, less = self.features[check]
+        at = self.at[variant]
+        w = self.weights[at] / max(float(self.weights[at].sum()), 1e-12)
+
+        names = [n for n in self.names if not n.startswith("pair:")]
+        rows = [self.index[n] for n in names]
+        theirs = self.stack[rows][:, at].astype(np.float32)
+        own = mine[at].astype(np.float32)
+        if less is not None:
+            theirs -= self.stack[rows][:, self.at[less]]
+            own = own - mine[self.at[less]]
+        dist = np.abs(theirs - own[None]).sum(axis=-1) @ w
         return {n: float(d) for n, d in zip(names, dist, strict=True)}
 
     def _fitted(self, mine: np.ndarray, names: list[str]) -> dict[str, float]:
@@ -295,11 +331,21 @@ class Diagnoser:
         ]
         code = strip_comments(prepared.glsl)
         named = self._select(dist, failed, language, usable, code)
-        if named or "image_match" not in failed:
-            return named
-        # constants of the student's own may hide a mistake made besides them (not when the
-        # whole picture matches a reference: then nothing is wrong but the weights)
-        return self._select(self.distances(mine, fitted=True), failed, language, usable, code)
+        if not named and "image_match" in failed:
+            # constants of the student's own may hide a mistake made besides them (not when
+            # the whole picture matches a reference: then nothing is wrong but the weights)
+            named = self._select(self.distances(mine, fitted=True), failed, language, usable, code)
+        for check in self.features:
+            if len(named) >= MAX_NAMED or check not in failed:
+                continue
+            if any(check in d.checks for d in named):
+                continue
+            have = {d.id for d in named}
+            of_it = [m for m in usable if check in m.checks and m.id not in have]
+            named += self._select(
+                self.feature_distances(mine, check), {check}, language, of_it, code
+            )[: MAX_NAMED - len(named)]
+        return named
 
     def _select(
         self,

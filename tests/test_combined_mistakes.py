@@ -209,3 +209,38 @@ def test_a_written_pair_with_a_bad_header_names_the_file(tmp_path: Path) -> None
         with pytest.raises(ConfigError, match=says) as err:
             pairs(moved)
         assert str(bad) in str(err.value)
+
+
+#: a highlight of the student's own: tinted by the texture (OGLdev's whole light sum times the
+#: texture colour) and wider (an exponent of its own scale): deviations of the highlight, not of
+#: the normal, and no known mistake; with them the whole pictures are near no known one
+OWN_HIGHLIGHT = (
+    (r"shininess\) \* lightColor;", "shininess) * lightColor * albedo;"),
+    (r"shininess\)", "shininess * 0.25)"),
+)
+NORMAL_MISTAKES = {"green-channel-flipped", "tbn-transposed"}
+#: (edits, the normal-map mistake that must be named), written from the code first
+BESIDE_THE_HIGHLIGHT = {
+    "green-channel-flipped+own-highlight": ((GREEN, *OWN_HIGHLIGHT), "green-channel-flipped"),
+    "tbn-transposed+own-highlight": ((TRANSPOSED, *OWN_HIGHLIGHT), "tbn-transposed"),
+    "own-highlight": (OWN_HIGHLIGHT, None),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BESIDE_THE_HIGHLIGHT))
+def test_a_normal_map_mistake_beside_a_deviation_of_the_highlight_is_named(
+    graders: dict[str, Grader], name: str
+) -> None:
+    """normal_map's known mistakes are compared on the diffuse term alone when the whole
+    pictures name none: a highlight of the student's own does not hide a flipped green."""
+    edits, mistake = BESIDE_THE_HIGHLIGHT[name]
+    report = graders["normal-mapping"].grade(
+        source=_edits(NM, *edits).encode(), submission="h.frag"
+    )
+    named = [d.id for d in report.report.diagnoses]
+    normal = [n for n in named if n in NORMAL_MISTAKES]
+    assert normal == ([mistake] if mistake else []), (
+        f"{name}: named {named}, expected {mistake}; "
+        f"failed {[c.id for c in report.report.checks if not c.passed]}"
+    )
+    assert "specular-missing" not in named, f"{name}: named {named} beside a pow() highlight"

@@ -1,5 +1,5 @@
 // expect: fail
-// known: several deviations at once: reflect-sign and shininess-ignored are named, ambient-missing and green-channel-flipped are not (no pair of known mistakes is near a shader that makes four); the failed checks are the expected ones
+// known: several deviations at once: reflect-sign, shininess-ignored and green-channel-flipped (from the diffuse term alone) are named, ambient-missing is not (at most three mistakes are named); the failed checks are the expected ones
 // fails-exactly: base_lighting, normal_map, specular, image_match
 // diagnosis: ambient-missing, green-channel-flipped, reflect-sign, shininess-ignored
 // source: 3Dlabs GLSL demo by Randi Rost (OpenGL Shading Language "Orange Book" companion), bumpmap.frag as shipped in Apple's GLSLShowpiece (github.com/HelmutJ/CocoaSampleCode, GLSLShowpiece/Exhibits/Bumpmap/Bumpmap.frag) — renamed only: lightDir->normalize(lightDirTS), viewDir->normalize(viewDirTS) (its varyings are normalized per vertex), NormalMap->normalMap, gl_TexCoord[0]->uv, BaseColor->the diffuseMap colour, DiffuseFactor->kDiffuse, SpecularFactor->kSpecular; kept: norm.y = -norm.y, the hand-written reflection r = l - 2(l.n)n, exponent 6.0, min(spec, 1), no ambient, no light colour

@@ -1,5 +1,5 @@
 // expect: fail
-// known: specular is reported not measured because normal_map failed (B flipped), image_match fails (SSIM 0.85), and the combination gets no diagnosis
+// known: specular is reported not measured because normal_map failed (B flipped) and image_match fails (SSIM 0.85); the flipped B is named (green-channel-flipped, from the diffuse term alone: the texture-tinted highlight kept the whole pictures from any known one)
 // fails-exactly: base_lighting, normal_map, specular
 // diagnosis: green-channel-flipped
 // source: OGLdev tutorial 26 "Normal Mapping", tutorial26/lighting.fs (github.com/emeiri/ogldev) — CalcBumpedNormal() and CalcLightInternal() kept as written, renamed only: Normal0->worldNormal, Tangent0->worldTangent, TexCoord0->uv, WorldPos0->worldPos, gNormalMap->normalMap, gColorMap->diffuseMap, gEyeWorldPos->eyePos, Light.Color->lightColor, Light.AmbientIntensity->kAmbient, Light.DiffuseIntensity->kDiffuse, gMatSpecularIntensity->kSpecular, gSpecularPower->shininess; its directional light's Direction -> normalize(worldPos - lightPos) for our point light; shadow factor 1.0 as CalcDirectionalLight passes; the point/spot light loops dropped (none here)

@@ -61,6 +61,8 @@ CASES = {
     "keeps-diffuse": ((KEEPS_DIFFUSE,), {"shadow-half-diffuse"}),
     "keeps-half": ((KEEPS_HALF,), {"shadow-half-diffuse"}),
     "black": ((BLACK,), {"shadow-black"}),
+    # a shadow colour of its own, darker than the ambient term (ReDEnergy's 0.2 * albedo)
+    "own-shadow-colour": ((in_shadow("0.1 * albedo"),), {"shadow-darkens-ambient"}),
     # beside other deviations: no cone, a diffuse weight of its own
     "darkens+no-spot": ((DARKENS, NO_SPOT), {"shadow-darkens-ambient"}),
     "keeps-diffuse+no-spot": ((KEEPS_DIFFUSE, NO_SPOT), {"shadow-half-diffuse"}),

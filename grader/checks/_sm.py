@@ -9,10 +9,14 @@ Shadowing is measured against the student's own light: their render with a shado
 holds nothing (variant ``lit``) is what each point would get unshadowed, and their render with
 kDiffuse = 0 (``ambient``) what it gets in shadow. A gamma curve, a literal light colour or a
 halved light changes both the same way, so it never reads as a shadow or as acne. Where the
-student's own ambient render is not usable (kDiffuse ignored: it still holds the direct light),
-their render with the light where it reaches no point (``unlit``: below the floor, aimed away)
-is; where that too still holds their light (a light of the shader's own), the ambient share of
-the reference stands in for it, pixel by pixel.
+student's ambient render still holds their light (kDiffuse ignored), their render with the light
+where it reaches no point (``unlit``: below the floor, aimed away) is their ambient; where
+neither takes any of their light away (a light of the shader's own that ignores lightPos too),
+the ambient share of the reference stands in for it, pixel by pixel.
+
+Shadows are judged where the student's own light can show them (SHOWS) and as deep as the
+student's own shadows are (shadow_depth): a narrower cone of their own is the spotlight's
+failure, a shadow that keeps part of the light is shadow_ambient_only's.
 """
 
 from __future__ import annotations
@@ -30,16 +34,31 @@ LIT_ABOVE = 0.002
 SPOT_MIN = 0.5
 NDOTL_MIN = 0.15
 DIFFUSE_MIN = 0.05
-#: Share of their own direct light a pixel lost to count as shadowed. Just below a half, so that a
-#: shadow that keeps half the diffuse light is still a shadow in the right place (its value is
-#: shadow_ambient_only's business); well above PCF's and acne's faint darkening.
+#: Share of their own shadows' depth a pixel lost to count as shadowed (for the lab's shadow,
+#: which takes all the direct light away: 45 % of it). Just below a half, so that a shadow with
+#: a soft edge is as wide as its hard twin; well above PCF's and acne's faint darkening.
 STUDENT_SHADOW = 0.45
+#: The depth of the student's own shadows: the median loss of their darkened pixels (those that
+#: lost more than FAINT of their direct light), from at least DEPTH_MIN_PX of them. A shadow that
+#: keeps 70 % of the light is a shadow in the right place or not; how dark it is, is
+#: shadow_ambient_only's business. Less than FAINT is no shadow anyone sees.
+FAINT = 0.2
+DEPTH_MIN_PX = 50
+#: Where the student's own direct light is below this share of the reference's (a narrower cone
+#: of their own, no light at all), it cannot show a shadow: the shadow checks look elsewhere,
+#: and where it shows none of the reference's shadows, the spotlight check has the cause.
+SHOWS = 0.25
+#: A render of the student's takes their light away (is their ambient term) when it does at
+#: this share of the cone's points at least (the rest may be out of their own light's reach).
+TAKES_LIGHT = 0.05
 EDGE_PX = 2  # soft shadow edges (PCF) may reach this far into lit surfaces
 
 
 @dataclass(frozen=True)
 class Masks:
     cone: np.ndarray  # covered, well inside the cone, facing the light: shadows are visible
+    # the reference's shadow masks below hold only points where the student's own light
+    # shows a shadow (SHOWS)
     ref_shadow: np.ndarray  # cone & shadowed for every accepted bias
     ref_lit: np.ndarray  # cone & lit for every accepted bias (and none)
     lit_inner: np.ndarray  # ref_lit more than EDGE_PX pixels from any shadow (soft edges, PCF)
@@ -47,7 +66,9 @@ class Masks:
     outside: np.ndarray  # covered & outside the cone: ambient only
     direct: np.ndarray  # luminance of the direct light (unshadowed minus ambient), reference
     darkening: np.ndarray  # share of their own direct light the student's pixel lost (1 = ambient)
-    student_shadow: np.ndarray  # cone & darkening > STUDENT_SHADOW
+    student_shadow: np.ndarray  # cone & darkening > threshold
+    threshold: float  # STUDENT_SHADOW of the depth of the student's own shadows
+    shows: np.ndarray  # cone & the student's own direct light can show a shadow (SHOWS)
     own_ambient: np.ndarray  # the student's ambient term, luminance (see the module's docstring)
     ambient_usable: np.ndarray  # where own_ambient is their kDiffuse = 0 render itself
     #: the student's ambient term in colour where a render of theirs gives it (NaN elsewhere)
@@ -115,37 +136,91 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
     key = ("masks", pose.name)
     if key not in ev.cache:
         f = ev.once(("sm_masks", pose.name), lambda: _reference_masks(ev, pose))
+        own_ambient, usable, ambient_rgb, darkening, own_direct = _own_light(ev, pose)
+        shows = f["cone"] & (own_direct >= SHOWS * f["direct"])
+        threshold = STUDENT_SHADOW * shadow_depth(ev)
+        ev.cache[key] = Masks(
+            cone=f["cone"],
+            ref_shadow=f["ref_shadow"] & shows,
+            ref_lit=f["ref_lit"] & shows,
+            lit_inner=f["lit_inner"] & shows,
+            shadow_inner=f["shadow_inner"] & shows,
+            outside=f["outside"],
+            direct=f["direct"],
+            darkening=darkening,
+            student_shadow=f["cone"] & (darkening > threshold),
+            threshold=threshold,
+            shows=shows,
+            own_ambient=own_ambient,
+            ambient_usable=usable,
+            ambient_rgb=ambient_rgb,
+        )
+    m: Masks = ev.cache[key]
+    return m
+
+
+def reference_shadow(ev: Evidence, pose: Pose) -> np.ndarray:
+    """The reference's shadow in the cone, wherever the student's light is (masks' ref_shadow
+    holds only the part the student's own light can show)."""
+    f = ev.once(("sm_masks", pose.name), lambda: _reference_masks(ev, pose))
+    return np.asarray(f["ref_shadow"])
+
+
+def shadow_depth(ev: Evidence) -> float:
+    """The depth of the student's own shadows (see FAINT), over the canonical poses; 1 (the
+    lab's) when they darken too few pixels to tell."""
+    key = ("shadow_depth",)
+    if key not in ev.cache:
+        lost = []
+        for pose in ev.canonical:
+            f = ev.once(("sm_masks", pose.name), lambda p=pose: _reference_masks(ev, p))
+            darkening, own_direct = _own_light(ev, pose)[3:]
+            shows = f["cone"] & (own_direct >= SHOWS * f["direct"])
+            lost.append(darkening[shows & (darkening > FAINT)])
+        pooled = np.concatenate(lost)
+        depth = float(np.median(pooled)) if len(pooled) >= DEPTH_MIN_PX else 1.0
+        ev.cache[key] = min(depth, 1.0)
+    return float(ev.cache[key])
+
+
+def _own_light(
+    ev: Evidence, pose: Pose
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The student's own ambient term (luminance), where it is their kDiffuse = 0 render, the
+    term in colour where a render of theirs gives it (NaN elsewhere), the share of their own
+    direct light each pixel lost, and their own direct light."""
+    key = ("own_light", pose.name)
+    if key not in ev.cache:
+        f = ev.once(("sm_masks", pose.name), lambda: _reference_masks(ev, pose))
         own = metrics.luminance(unshadowed(ev, pose))
         full = metrics.luminance(ev.student.at("full", pose))
         amb_rgb = ev.student.at("ambient", pose)[..., :3]
         unlit_rgb = ev.student.at("unlit", pose)[..., :3]
         amb, unlit = metrics.luminance(amb_rgb), metrics.luminance(unlit_rgb)
-        # the student's ambient term: their kDiffuse = 0 render, unless that still holds about
-        # all of their light (a constant in place of kDiffuse); then their render with no
-        # direct light, unless that does too; then the reference's share
-        estimated = own * (1.0 - f["direct_share"])
-        half = 0.5 * own * f["direct_share"]
-        usable = (own - amb) >= half
-        usable_unlit = ~usable & ((own - unlit) >= half)
-        own_ambient = np.where(usable, amb, np.where(usable_unlit, unlit, estimated))
-        ambient_rgb = np.where(
-            usable[..., None], amb_rgb, np.where(usable_unlit[..., None], unlit_rgb, np.nan)
-        )
+        # the student's ambient term: the darker of their kDiffuse = 0 render and their render
+        # with no direct light (a constant in place of kDiffuse keeps the light in the first,
+        # a light of its own that ignores lightPos in the second; where the student's light
+        # does not reach, both are their colour); when neither takes their light away at any
+        # point, the reference's share of their light
+        pick_unlit = unlit < amb
+        own_ambient = np.minimum(amb, unlit)
+        ambient_rgb = np.where(pick_unlit[..., None], unlit_rgb, amb_rgb)
+        cone = f["cone"]
+        takes = (own - own_ambient) >= 0.5 * own * f["direct_share"]
+        if cone.any() and float(takes[cone].mean()) < TAKES_LIGHT:
+            own_ambient = own * (1.0 - f["direct_share"])
+            ambient_rgb = np.full_like(amb_rgb, np.nan)
+            usable = np.zeros(cone.shape, bool)
+        else:
+            usable = ~pick_unlit
         direct = np.maximum(own - own_ambient, 1e-3)
         darkening = np.where(own > 1e-4, (own - full) / direct, 0.0)
-        ev.cache[key] = Masks(
-            cone=f["cone"],
-            ref_shadow=f["ref_shadow"],
-            ref_lit=f["ref_lit"],
-            lit_inner=f["lit_inner"],
-            shadow_inner=f["shadow_inner"],
-            outside=f["outside"],
-            direct=f["direct"],
-            darkening=np.asarray(darkening, np.float32),
-            student_shadow=f["cone"] & (darkening > STUDENT_SHADOW),
-            own_ambient=np.asarray(own_ambient, np.float32),
-            ambient_usable=np.asarray(usable, bool),
-            ambient_rgb=np.asarray(ambient_rgb, np.float32),
+        ev.cache[key] = (
+            np.asarray(own_ambient, np.float32),
+            np.asarray(usable, bool),
+            np.asarray(ambient_rgb, np.float32),
+            np.asarray(darkening, np.float32),
+            np.asarray(own - own_ambient, np.float32),
         )
-    m: Masks = ev.cache[key]
-    return m
+    out: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray] = ev.cache[key]
+    return out

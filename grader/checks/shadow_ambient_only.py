@@ -127,7 +127,8 @@ def _finding(a: float, b: float, resid: float) -> str | None:
         return None
     if max(abs(a), abs(b)) < BLACK_BELOW:
         return "shadow-black"
-    if abs(a - b) < SAME_SHARE and a < 1.0 - AMBIENT_KEPT:
+    if a < 1.0 - AMBIENT_KEPT and (abs(a - b) < SAME_SHARE or b < DIRECT_KEPT):
+        # the whole colour scaled, or a colour of its own darker than the ambient term
         return "shadow-darkens-ambient"
     if abs(a - 1.0) < AMBIENT_KEPT and b > DIRECT_KEPT:
         return "shadow-half-diffuse"
@@ -137,9 +138,11 @@ def _finding(a: float, b: float, resid: float) -> str | None:
 def _describe(finding: str, a: float, b: float, resid: float) -> str:
     if finding == "shadow-black":
         return "shadowed points are black: their ambient light is gone too"
-    if finding == "shadow-darkens-ambient":
+    if finding == "shadow-darkens-ambient" and abs(a - b) < SAME_SHARE:
         return (
             f"in shadow the whole colour is scaled by about {(a + b) / 2:.2f}: the ambient "
             f"light is darkened with the diffuse light"
         )
+    if finding == "shadow-darkens-ambient":
+        return f"shadowed points keep only {a:.0%} of their ambient light"
     return f"shadowed points keep {b:.0%} of their direct light"

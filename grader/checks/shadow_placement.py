@@ -1,8 +1,8 @@
 """shadow_placement: the shadowed region matches the reference for every light pose (IoU).
 
-Compared where shadows are visible (inside the cone, facing the light) and outside the band of
-depths where an accepted bias (0.005..0.02, or none) could change the verdict. Value: the lowest
-IoU over the canonical poses.
+Compared where shadows are visible (inside the cone, facing the light, where the student's own
+light can show them) and outside the band of depths where an accepted bias (0.005..0.02, or
+none) could change the verdict. Value: the lowest IoU over the canonical poses.
 """
 
 from __future__ import annotations
@@ -35,6 +35,8 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     scores, contact = {}, {}
     for pose in ev.canonical:
         m = _sm.masks(ev, pose)
+        if not m.shows.any():  # the student's own light reaches nothing here: spotlight's
+            continue
         decided = m.ref_shadow | m.ref_lit
         scores[pose.name] = metrics.iou(m.student_shadow & decided, m.ref_shadow)
         missed = m.ref_shadow & ~m.student_shadow
@@ -43,6 +45,13 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         wrong = m.student_shadow & m.ref_lit
         if wrong.sum() > missed.sum():
             contact[pose.name] = 0.0  # shadows where there are none: not the bias
+    if not scores:
+        return Measure(
+            0.0,
+            "the student's own light reaches no point of the cone: there is no shadow to see",
+            needs=("spotlight",),
+            vacuous=True,
+        )
     worst = metrics.worst(scores, higher_is_better=True)
     value = scores[worst]
     msg = (

@@ -1,8 +1,9 @@
 """shadows_present: occluded points inside the cone are darker than they would be lit.
 
 Value: the share of the occluded points that the student shadows (their pixel loses at least
-STUDENT_SHADOW of the student's own direct light), averaged over the canonical poses (1 = every
-occluded point in shadow, 0 = no shadow). How dark the shadow is, is shadow_ambient_only's.
+STUDENT_SHADOW of what the student's own shadows take away: see _sm), averaged over the
+canonical poses (1 = every occluded point in shadow, 0 = no shadow), where the student's own
+light can show a shadow. How dark the shadow is, is shadow_ambient_only's.
 """
 
 from __future__ import annotations
@@ -31,18 +32,33 @@ MIN_SHADOW_PX = 8
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     values, poses = [], []
+    unseen = 0  # poses whose shadows the student's own light does not reach
     for pose in ev.canonical:
         m = _sm.masks(ev, pose)
-        if int(m.ref_shadow.sum()) < MIN_SHADOW_PX:  # the reference casts no shadow here
+        cast = _sm.reference_shadow(ev, pose)
+        if int(cast.sum()) < MIN_SHADOW_PX:  # the reference casts no shadow here
             continue
-        values.append(metrics.masked_mean(m.darkening > _sm.STUDENT_SHADOW, m.ref_shadow))
+        if int(m.ref_shadow.sum()) < MIN_SHADOW_PX:
+            unseen += 1
+            continue
+        values.append(metrics.masked_mean(m.student_shadow, m.ref_shadow))
         poses.append(pose)
+    if not values and unseen:
+        return Measure(
+            0.0,
+            "the student's own light reaches none of the reference's shadows: there is no "
+            "shadow to see",
+            {"per_pose": {}},
+            needs=("spotlight",),
+            vacuous=True,
+        )
     if not values:
         return Measure(1.0, "no pose shows a shadow of the reference: nothing to compare")
     value = float(np.mean(values))
+    loses = _sm.masks(ev, poses[0]).threshold
     msg = (
         f"{value:.0%} of the occluded points are in shadow (they lose at least "
-        f"{_sm.STUDENT_SHADOW:.0%} of the light; the reference: 100%)"
+        f"{loses:.0%} of the light; the reference: 100%)"
     )
     return Measure(
         value,

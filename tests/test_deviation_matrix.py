@@ -279,6 +279,25 @@ CLASSES = [
         _edit(SM, r"kAmbient \*", "0.3 *"),
         frozenset({"spotlight"}),
     ),
+    # High Fidelity's 4-tap PCF, half a texel of the 1024 map either way: soft edges a texel
+    # wide, the lab's shadow otherwise
+    Deviation(
+        "4-tap PCF half a texel wide",
+        "shadow-mapping",
+        _edit(
+            SM,
+            r"float stored = texture\(shadowMap, st\)\.x;\n    bool lit = stored >= "
+            r"viewPosLight\.z / xMaxDepth - 0\.01;",
+            "float d = viewPosLight.z / xMaxDepth - 0.01, h = 0.5 / 1024.0, vis = 0.0;\n"
+            "    for (int i = 0; i < 4; i++)\n"
+            "        vis += step(d, texture(shadowMap, st + h * vec2(i / 2 * 2 - 1, i % 2 * 2 - 1)).x);\n"
+            "    vis *= 0.25;\n    bool lit = vis > 0.0;",
+        ).replace(
+            "vec3 diffuse = kDiffuse",
+            "vec3 diffuse = vis * kDiffuse",
+        ),
+        frozenset(),
+    ),
     # LearnOpenGL's style: the whole light in constants of the shader's own, no kAmbient,
     # kDiffuse or lightColor; its shadow is still its own ambient light
     Deviation(

@@ -68,6 +68,7 @@ class Masks:
     darkening: np.ndarray  # share of their own direct light the student's pixel lost (1 = ambient)
     student_shadow: np.ndarray  # cone & darkening > threshold
     threshold: float  # STUDENT_SHADOW of the depth of the student's own shadows
+    depth: float  # the depth of the student's own shadows (shadow_depth)
     shows: np.ndarray  # cone & the student's own direct light can show a shadow (SHOWS)
     own_ambient: np.ndarray  # the student's ambient term, luminance (see the module's docstring)
     ambient_usable: np.ndarray  # where own_ambient is their kDiffuse = 0 render itself
@@ -138,7 +139,8 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
         f = ev.once(("sm_masks", pose.name), lambda: _reference_masks(ev, pose))
         own_ambient, usable, ambient_rgb, darkening, own_direct = _own_light(ev, pose)
         shows = f["cone"] & (own_direct >= SHOWS * f["direct"])
-        threshold = STUDENT_SHADOW * shadow_depth(ev)
+        depth = shadow_depth(ev)
+        threshold = STUDENT_SHADOW * depth
         ev.cache[key] = Masks(
             cone=f["cone"],
             ref_shadow=f["ref_shadow"] & shows,
@@ -150,6 +152,7 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
             darkening=darkening,
             student_shadow=f["cone"] & (darkening > threshold),
             threshold=threshold,
+            depth=depth,
             shows=shows,
             own_ambient=own_ambient,
             ambient_usable=usable,

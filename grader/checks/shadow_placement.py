@@ -2,7 +2,10 @@
 
 Compared where shadows are visible (inside the cone, facing the light, where the student's own
 light can show them) and outside the band of depths where an accepted bias (0.005..0.02, or
-none) could change the verdict. Value: the lowest IoU over the canonical poses.
+none) could change the verdict. A soft edge's half-dark pixels (PCF) next to the reference's
+edge belong to neither side: a pixel the student darkens only partly, within EDGE_PX of the
+reference's shadow edge, is left out (a hard shadow moved by a texel has no such pixels and is
+still judged whole). Value: the lowest IoU over the canonical poses.
 """
 
 from __future__ import annotations
@@ -37,8 +40,10 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         m = _sm.masks(ev, pose)
         if not m.shows.any():  # the student's own light reaches nothing here: spotlight's
             continue
-        decided = m.ref_shadow | m.ref_lit
-        scores[pose.name] = metrics.iou(m.student_shadow & decided, m.ref_shadow)
+        edge = (m.ref_shadow | m.ref_lit) & ~m.lit_inner & ~m.shadow_inner
+        soft = (m.darkening > _sm.FAINT * m.depth) & (m.darkening < (1.0 - _sm.FAINT) * m.depth)
+        decided = (m.ref_shadow | m.ref_lit) & ~(edge & soft)
+        scores[pose.name] = metrics.iou(m.student_shadow & decided, m.ref_shadow & decided)
         missed = m.ref_shadow & ~m.student_shadow
         near = missed & (ev.gbuffer[pose.name][..., 0] >= CONTACT_BELOW)
         contact[pose.name] = float(near.sum()) / max(int(missed.sum()), 1)

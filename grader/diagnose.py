@@ -318,10 +318,13 @@ class Diagnoser:
         *,
         tone: ToneCurve | None = None,
         passed: frozenset[str] = frozenset(),
+        found: frozenset[str] = frozenset(),
     ) -> list[Diagnosis]:
         """``passed``: the checks the student passed. A known mistake fails every check its
         header lists, so one whose check passed cannot be the student's ("the lighting still
-        uses the vertex normal" beside a passed normal_map), however near its picture."""
+        uses the vertex normal" beside a passed normal_map), however near its picture.
+        ``found``: the mistakes a check measured directly; each may be one of a pair (its
+        picture is part of the student's), never the one named to explain ``failed``."""
         mine = self.student(prepared, tone)
         dist = self.distances(mine)
         usable = [
@@ -330,11 +333,12 @@ class Diagnoser:
             if (not m.language or m.language == language) and not set(m.checks) & passed
         ]
         code = strip_comments(prepared.glsl)
-        named = self._select(dist, failed, language, usable, code)
+        named = self._select(dist, failed, language, usable, code, found)
         if not named and "image_match" in failed:
             # constants of the student's own may hide a mistake made besides them (not when
             # the whole picture matches a reference: then nothing is wrong but the weights)
-            named = self._select(self.distances(mine, fitted=True), failed, language, usable, code)
+            fitted = self.distances(mine, fitted=True)
+            named = self._select(fitted, failed, language, usable, code, found)
         for check in self.features:
             if len(named) >= MAX_NAMED or check not in failed:
                 continue
@@ -354,6 +358,7 @@ class Diagnoser:
         language: str,
         usable: list[Mistake],
         code: str = "",
+        measured: frozenset[str] = frozenset(),
     ) -> list[Diagnosis]:
         d_ref = min(d for n, d in dist.items() if n.startswith("reference:"))
         found: list[tuple[float, Mistake]] = []
@@ -362,7 +367,7 @@ class Diagnoser:
             if d < NEARER_THAN_REFERENCE * d_ref and failed & set(m.checks):
                 found.append((d, m))
         found.sort(key=lambda x: x[0])
-        two = self._pair(dist, d_ref, failed, language, usable)
+        two = self._pair(dist, d_ref, failed, language, usable, measured)
         if two:
             return two
         if not found:
@@ -401,15 +406,17 @@ class Diagnoser:
         failed: set[str],
         language: str,
         usable: list[Mistake],
+        measured: frozenset[str] = frozenset(),
     ) -> list[Diagnosis]:
         """Both mistakes of the nearest pair, when it is much nearer than either alone and each
         explains a failed check besides image_match (a mistake that explains nothing failed
-        would name a fix for code that works)."""
+        would name a fix for code that works) or was measured directly (``measured``; not both)."""
         ok = {m.id for m in usable}
         own = failed - {"image_match"}
 
         def explains(p: Pair) -> bool:
-            return bool(own & set(p.first.checks)) and bool(own & set(p.second.checks))
+            one, two = (bool(own & set(m.checks)) or m.id in measured for m in (p.first, p.second))
+            return one and two and not {p.first.id, p.second.id} <= measured
 
         candidates = [
             (dist[f"pair:{p.id}"], p)

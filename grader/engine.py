@@ -287,8 +287,9 @@ class Grader:
             # the check's own findings explain (a constant exponent is not a wrong view vector)
             own = {c.id for c in results if c.state == "failed" and not c.findings}
             passed = frozenset(c.id for c in results if c.passed)
+            found = frozenset(f for c in results for f in c.findings)
             diagnoses = self.diagnoser().diagnose(
-                prepared, own, sub.language, tone=ev.tone, passed=passed
+                prepared, own, sub.language, tone=ev.tone, passed=passed, found=found
             )
             diagnoses = self._with_findings(diagnoses, results, sub.language)
             timings["diagnosis"] = time.perf_counter() - t

@@ -121,3 +121,33 @@ def test_the_reference_keeps_all_its_ambient_and_none_of_its_direct_light(grader
     a, b = check.metrics["ambient_kept"], check.metrics["direct_kept"]
     assert abs(a - 1.0) < 0.02 and abs(b) < 0.02, f"the reference keeps {a} and {b}"
     assert check.passed and not check.findings and not report.diagnoses
+
+
+WIDE_CONE = (r"smoothstep\(spotCosOuter, spotCosInner,", "smoothstep(0.70, 0.80,")
+NARROW_CONE = (r"smoothstep\(spotCosOuter, spotCosInner,", "smoothstep(0.978, 0.990,")
+#: (edits, the mistakes the spotlight check must find itself), written from the code first:
+#: no cone at all is spotlight-dropped whatever else the shader does; a cone of its own, wider
+#: or narrower, is a wrong cone but not a dropped one
+CONES = {
+    "no-spot": ((NO_SPOT,), {"spotlight-dropped"}),
+    "no-spot+own-light": ((NO_SPOT, OWN_LIGHT, OWN_AMBIENT), {"spotlight-dropped"}),
+    "no-spot+darkens": ((NO_SPOT, DARKENS), {"spotlight-dropped"}),
+    "no-spot+gamma": ((NO_SPOT, *GAMMA), {"spotlight-dropped"}),
+    "wide-cone": ((WIDE_CONE,), set()),
+    "narrow-cone": ((NARROW_CONE,), set()),
+    "own-light": ((OWN_LIGHT, OWN_AMBIENT), set()),
+}
+
+
+@pytest.mark.parametrize("name", sorted(CONES))
+def test_the_spotlight_check_finds_a_dropped_cone(grader: Grader, name: str) -> None:
+    edits, expected = CONES[name]
+    report = grader.grade(source=edited(SM, *edits), submission=f"{name}.frag").report
+    check = next(c for c in report.checks if c.id == "spotlight")
+    found = set(check.findings)
+    assert found == expected, (
+        f"{name}: found {sorted(found)}, expected {sorted(expected)}; light outside the cone "
+        f"{check.metrics.get('light_outside')}; {check.state}: {check.message[:160]}"
+    )
+    measured = {d.id for d in report.diagnoses if d.found_by == "spotlight"}
+    assert measured == expected, f"{name}: diagnoses found by the check {sorted(measured)}"

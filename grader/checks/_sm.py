@@ -70,6 +70,7 @@ class Masks:
     threshold: float  # STUDENT_SHADOW of the depth of the student's own shadows
     depth: float  # the depth of the student's own shadows (shadow_depth)
     shows: np.ndarray  # cone & the student's own direct light can show a shadow (SHOWS)
+    own_direct: np.ndarray  # the student's own direct light, unshadowed (luminance)
     own_ambient: np.ndarray  # the student's ambient term, luminance (see the module's docstring)
     ambient_usable: np.ndarray  # where own_ambient is their kDiffuse = 0 render itself
     #: the student's ambient term in colour where a render of theirs gives it (NaN elsewhere)
@@ -154,6 +155,7 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
             threshold=threshold,
             depth=depth,
             shows=shows,
+            own_direct=own_direct,
             own_ambient=own_ambient,
             ambient_usable=usable,
             ambient_rgb=ambient_rgb,

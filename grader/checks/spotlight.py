@@ -7,6 +7,8 @@ only where neither the student nor the reference shadows, so that a shadow-looku
 
 from __future__ import annotations
 
+import numpy as np
+
 from grader import metrics
 from grader.checks import Evidence, Measure, _sm
 
@@ -21,6 +23,12 @@ HINT = (
 
 #: Fewer unshadowed cone pixels than this in a pose: its scaled render says nothing.
 MIN_PX = 20
+#: The cone is gone when the student's own light outside it is, for its n.l and albedo, at
+#: least this share of their light inside the cone (median over the points facing the light;
+#: a wider cone of their own lights a band next to the lab's, no cone all of them).
+NO_CONE = 0.5
+FACING = 0.3  # n.l of the points that say how strong the light is there
+INSIDE = 0.99  # the lab's spot factor of the points inside the inner cone
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
@@ -41,6 +49,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             err["scaled"][0] += metrics.masked_mean(diff, open_cone)
         err["scaled"][1] += metrics.masked_mean(diff, m.outside)
         scale += metrics.masked_mean(m.direct, m.cone, empty=1.0)
+    outside_share = _light_outside(ev)
     lit, out = metrics.ratio(err["lit"][0], scale), metrics.ratio(err["lit"][1], scale)
     scaled = metrics.ratio(max(err["scaled"]), scale)
     value = max(lit, out, scaled)
@@ -48,20 +57,54 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         f"relative error on lit points {lit:.3f}, outside the cone {out:.3f}, with other "
         f"kAmbient/kDiffuse/lightColor {scaled:.3f}"
     )
+    found: tuple[str, ...] = ()
+    hint = None
     if value <= params["pass"]:
         pass
+    elif outside_share >= NO_CONE:
+        msg += (
+            f": points outside the cone get {outside_share:.0%} of the light points inside it "
+            "get (for their n.l and colour): there is no cone"
+        )
+        found = ("spotlight-dropped",)
     elif out >= max(lit, scaled):
         msg += ": points outside the cone get light"
     elif scaled > max(lit, out):
         msg += ": the light does not follow kAmbient, kDiffuse and lightColor (constants?)"
-        return Measure(
-            value,
-            msg,
-            {"lit": round(lit, 4), "outside": round(out, 4), "scaled": round(scaled, 4)},
-            hint="Use the uniforms kAmbient, kDiffuse and lightColor, not constants.",
-        )
+        hint = "Use the uniforms kAmbient, kDiffuse and lightColor, not constants."
     else:
         msg += ": lit points differ from the reference"
     return Measure(
-        value, msg, {"lit": round(lit, 4), "outside": round(out, 4), "scaled": round(scaled, 4)}
+        value,
+        msg,
+        {
+            "lit": round(lit, 4),
+            "outside": round(out, 4),
+            "scaled": round(scaled, 4),
+            "light_outside": round(outside_share, 4),
+        },
+        hint=hint,
+        findings=found,
     )
+
+
+def _light_outside(ev: Evidence) -> float:
+    """The student's own light outside the cone as a share of theirs inside the inner cone,
+    each point's for its n.l and albedo (the reference's ambient over kAmbient): medians over
+    the canonical poses' points facing the light. 0 when there are too few points to tell."""
+    ka = float(ev.uniform("full", "kAmbient"))
+    ref = next(iter(ev.refs.values()))
+    inside, outside = [], []
+    for pose in ev.canonical:
+        m = _sm.masks(ev, pose)
+        g = metrics.finite(ev.gbuffer[pose.name])
+        facing = (g[..., 3] > 0.5) & (g[..., 2] > FACING)
+        albedo = metrics.luminance(ref.at("ambient", pose)) / max(ka, 1e-6)
+        strength = m.own_direct / np.maximum(g[..., 2] * albedo, 1e-3)
+        inside.append(strength[facing & (g[..., 1] > INSIDE)])
+        outside.append(strength[facing & (g[..., 1] < 0.01)])
+    a, b = np.concatenate(inside), np.concatenate(outside)
+    if len(a) < MIN_PX or len(b) < MIN_PX:
+        return 0.0
+    base = float(np.median(a))
+    return float(np.median(b)) / base if base > 1e-4 else 0.0

@@ -1,5 +1,4 @@
 // expect: fail
-// known: spotlight-dropped is not named beside shadow-darkens-ambient (found by shadow_ambient_only): the light of constants without an albedo keeps the pictures from any known one; the failed checks are the expected ones
 // fails-exactly: spotlight, shadow_ambient_only, image_match
 // diagnosis: spotlight-dropped, shadow-darkens-ambient
 // source: AlessandroLongo23/ComputerGraphics (a computer-graphics course's worksheets), static/3.-Advanced-rendering/3.2.-Shadow-mapping/3.2.3.-Shadow-mapping/teapotShaders/fshader.glsl + the fColor lines of teapotShaders/vshader.glsl (commit 528aa3f74f1b4eda17fe539a3dc9f1d25de59ec3) — renamed only: vPositionFromLight->lightClipPos, vNormal.xyz->worldNormal, light->lightPos, texture2D->texture, gl_FragColor->fragColor; its shadowCoord.z (NDC depth mapped to [0,1]) -> viewPosLight.z / xMaxDepth; fColor, computed per vertex there, computed here from the same lines; kept: w_i = -normalize(light) (the uniform used as a direction from the origin), k_a * L_a = 0.1 ambient and k_d * L_d = 1 diffuse, white (no texture), no cone, bias 0.005, visibility 0.7 on the whole colour

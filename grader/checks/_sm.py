@@ -138,8 +138,8 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
     key = ("masks", pose.name)
     if key not in ev.cache:
         f = ev.once(("sm_masks", pose.name), lambda: _reference_masks(ev, pose))
-        own_ambient, usable, ambient_rgb, darkening, own_direct = _own_light(ev, pose)
-        shows = f["cone"] & (own_direct >= SHOWS * f["direct"])
+        light = own_light(ev, pose)
+        shows = light.shows
         depth = shadow_depth(ev)
         threshold = STUDENT_SHADOW * depth
         ev.cache[key] = Masks(
@@ -150,15 +150,15 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
             shadow_inner=f["shadow_inner"] & shows,
             outside=f["outside"],
             direct=f["direct"],
-            darkening=darkening,
-            student_shadow=f["cone"] & (darkening > threshold),
+            darkening=light.darkening,
+            student_shadow=f["cone"] & (light.darkening > threshold),
             threshold=threshold,
             depth=depth,
             shows=shows,
-            own_direct=own_direct,
-            own_ambient=own_ambient,
-            ambient_usable=usable,
-            ambient_rgb=ambient_rgb,
+            own_direct=light.direct,
+            own_ambient=light.ambient,
+            ambient_usable=light.ambient_usable,
+            ambient_rgb=light.ambient_rgb,
         )
     m: Masks = ev.cache[key]
     return m
@@ -178,22 +178,27 @@ def shadow_depth(ev: Evidence) -> float:
     if key not in ev.cache:
         lost = []
         for pose in ev.canonical:
-            f = ev.once(("sm_masks", pose.name), lambda p=pose: _reference_masks(ev, p))
-            darkening, own_direct = _own_light(ev, pose)[3:]
-            shows = f["cone"] & (own_direct >= SHOWS * f["direct"])
-            lost.append(darkening[shows & (darkening > FAINT)])
+            light = own_light(ev, pose)
+            lost.append(light.darkening[light.shows & (light.darkening > FAINT)])
         pooled = np.concatenate(lost)
         depth = float(np.median(pooled)) if len(pooled) >= DEPTH_MIN_PX else 1.0
         ev.cache[key] = min(depth, 1.0)
     return float(ev.cache[key])
 
 
-def _own_light(
-    ev: Evidence, pose: Pose
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """The student's own ambient term (luminance), where it is their kDiffuse = 0 render, the
-    term in colour where a render of theirs gives it (NaN elsewhere), the share of their own
-    direct light each pixel lost, and their own direct light."""
+@dataclass(frozen=True)
+class OwnLight:
+    """The student's own light at one pose, each pixel's (luminance unless said)."""
+
+    ambient: np.ndarray  # their ambient term (see the module's docstring)
+    ambient_usable: np.ndarray  # where ambient is their kDiffuse = 0 render itself
+    ambient_rgb: np.ndarray  # the ambient term in colour where a render gives it (NaN elsewhere)
+    direct: np.ndarray  # their direct light, unshadowed
+    darkening: np.ndarray  # the share of their direct light each pixel lost (1 = ambient only)
+    shows: np.ndarray  # the reference's cone & their direct light can show a shadow (SHOWS)
+
+
+def own_light(ev: Evidence, pose: Pose) -> OwnLight:
     key = ("own_light", pose.name)
     if key not in ev.cache:
         f = ev.once(("sm_masks", pose.name), lambda: _reference_masks(ev, pose))
@@ -208,24 +213,25 @@ def _own_light(
         # does not reach, both are their colour); when neither takes their light away at any
         # point, the reference's share of their light
         pick_unlit = unlit < amb
-        own_ambient = np.minimum(amb, unlit)
+        ambient = np.minimum(amb, unlit)
         ambient_rgb = np.where(pick_unlit[..., None], unlit_rgb, amb_rgb)
         cone = f["cone"]
-        takes = (own - own_ambient) >= 0.5 * own * f["direct_share"]
+        takes = (own - ambient) >= 0.5 * own * f["direct_share"]
         if cone.any() and float(takes[cone].mean()) < TAKES_LIGHT:
-            own_ambient = own * (1.0 - f["direct_share"])
+            ambient = own * (1.0 - f["direct_share"])
             ambient_rgb = np.full_like(amb_rgb, np.nan)
             usable = np.zeros(cone.shape, bool)
         else:
             usable = ~pick_unlit
-        direct = np.maximum(own - own_ambient, 1e-3)
-        darkening = np.where(own > 1e-4, (own - full) / direct, 0.0)
-        ev.cache[key] = (
-            np.asarray(own_ambient, np.float32),
-            np.asarray(usable, bool),
-            np.asarray(ambient_rgb, np.float32),
-            np.asarray(darkening, np.float32),
-            np.asarray(own - own_ambient, np.float32),
+        direct = own - ambient
+        darkening = np.where(own > 1e-4, (own - full) / np.maximum(direct, 1e-3), 0.0)
+        ev.cache[key] = OwnLight(
+            ambient=np.asarray(ambient, np.float32),
+            ambient_usable=np.asarray(usable, bool),
+            ambient_rgb=np.asarray(ambient_rgb, np.float32),
+            direct=np.asarray(direct, np.float32),
+            darkening=np.asarray(darkening, np.float32),
+            shows=np.asarray(cone & (direct >= SHOWS * f["direct"]), bool),
         )
-    out: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray] = ev.cache[key]
+    out: OwnLight = ev.cache[key]
     return out

@@ -25,7 +25,9 @@ HINT = (
 MIN_PX = 20
 #: The cone is gone when the student's own light outside it is, for its n.l and albedo, at
 #: least this share of their light inside the cone (median over the points facing the light;
-#: a wider cone of their own lights a band next to the lab's, no cone all of them).
+#: a wider cone of their own lights a band next to the lab's, no cone all of them). Measured:
+#: no cone 0.92-1.64 (the point lights of the corpus and of the tests); cones of their own of
+#: 12, 45 and 50 degrees 0.0, of 60 and 70 degrees 1.0 (nearly the whole room: no cone here).
 NO_CONE = 0.5
 FACING = 0.3  # n.l of the points that say how strong the light is there
 INSIDE = 0.99  # the lab's spot factor of the points inside the inner cone

@@ -92,21 +92,35 @@ CASES = {
 }
 
 
+def assert_found(
+    grader: Grader,
+    check_id: str,
+    name: str,
+    expected: set[str],
+    edits: tuple[tuple[str, str], ...],
+    keys: tuple[str, ...],
+) -> None:
+    """``check_id`` finds exactly ``expected`` itself in the edited reference, fails with it,
+    and the report names the same mistakes as found by it."""
+    report = grader.grade(source=edited(SM, *edits), submission=f"{name}.frag").report
+    check = next(c for c in report.checks if c.id == check_id)
+    found = set(check.findings)
+    values = ", ".join(f"{k} {check.metrics.get(k)}" for k in keys)
+    assert found == expected, (
+        f"{name}: found {sorted(found)}, expected {sorted(expected)}; {values}; "
+        f"{check.state}: {check.message[:160]}"
+    )
+    measured = {d.id for d in report.diagnoses if d.found_by == check_id}
+    assert measured == expected, f"{name}: diagnoses found by {check_id} {sorted(measured)}"
+    if expected:
+        assert check.state == "failed", f"{name}: {check.state}, {check.message}"
+
+
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_shadow_ambient_only_names_what_a_shadowed_point_gets(grader: Grader, name: str) -> None:
     edits, expected = CASES[name]
-    report = grader.grade(source=edited(SM, *edits), submission=f"{name}.frag").report
-    check = next(c for c in report.checks if c.id == "shadow_ambient_only")
-    found = set(check.findings)
-    assert found == expected, (
-        f"{name}: found {sorted(found)}, expected {sorted(expected)}; ambient kept "
-        f"{check.metrics.get('ambient_kept')}, direct kept {check.metrics.get('direct_kept')}, "
-        f"fit residual {check.metrics.get('fit_residual')}; {check.state}: {check.message[:140]}"
-    )
-    measured = {d.id for d in report.diagnoses if d.found_by == "shadow_ambient_only"}
-    assert measured == expected, f"{name}: diagnoses found by the check {sorted(measured)}"
-    if expected:
-        assert check.state == "failed", f"{name}: {check.state}, {check.message}"
+    keys = ("ambient_kept", "direct_kept", "fit_residual")
+    assert_found(grader, "shadow_ambient_only", name, expected, edits, keys)
 
 
 def test_the_second_mistake_beside_a_dropped_cone_is_named(grader: Grader) -> None:
@@ -142,12 +156,4 @@ CONES = {
 @pytest.mark.parametrize("name", sorted(CONES))
 def test_the_spotlight_check_finds_a_dropped_cone(grader: Grader, name: str) -> None:
     edits, expected = CONES[name]
-    report = grader.grade(source=edited(SM, *edits), submission=f"{name}.frag").report
-    check = next(c for c in report.checks if c.id == "spotlight")
-    found = set(check.findings)
-    assert found == expected, (
-        f"{name}: found {sorted(found)}, expected {sorted(expected)}; light outside the cone "
-        f"{check.metrics.get('light_outside')}; {check.state}: {check.message[:160]}"
-    )
-    measured = {d.id for d in report.diagnoses if d.found_by == "spotlight"}
-    assert measured == expected, f"{name}: diagnoses found by the check {sorted(measured)}"
+    assert_found(grader, "spotlight", name, expected, edits, ("light_outside",))

@@ -2,8 +2,8 @@
 
 Inside the reference's shadow (more than EDGE_PX pixels from its edge, where soft shadows blend),
 where the student shadows too, the student's colour is compared with its own ambient term
-(kDiffuse = 0 or no direct light, nothing shadowed; see _sm for a kDiffuse the shader ignores), relative to the
-direct light's size: under the white light and, colour by colour, under the tinted light of
+(their render with kDiffuse = 0 or with no direct light, nothing shadowed: see _sm), relative to
+the direct light's size: under the white light and, colour by colour, under the tinted light of
 the ``scaled`` variant (ambient light tinted by lightColor looks right under a white one).
 """
 
@@ -52,10 +52,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         both = m.shadow_inner & m.student_shadow
         pixels += int(both.sum())
         full = ev.student.at("full", pose)
-        own = metrics.luminance(_sm.unshadowed(ev, pose))
-        shares.append(
-            (metrics.luminance(full)[both], m.own_ambient[both], (own - m.own_ambient)[both])
-        )
+        shares.append((metrics.luminance(full)[both], m.own_ambient[both], m.own_direct[both]))
         known = np.isfinite(m.ambient_rgb[..., 0])
         rgb = metrics.abs_diff(full[..., :3], np.where(known[..., None], m.ambient_rgb, 0.0))
         lum = np.abs(metrics.luminance(full) - m.own_ambient)

@@ -164,6 +164,17 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
     return m
 
 
+def reach_note(ev: Evidence) -> str:
+    """Said beside a shadow check's value when the student's own light shows shadows in only
+    part of the cone (SHOWS): the value holds for that part."""
+    shows = sum(int(masks(ev, p).shows.sum()) for p in ev.canonical)
+    cone = sum(int(masks(ev, p).cone.sum()) for p in ev.canonical)
+    share = shows / cone if cone else 1.0
+    if share >= 0.9:
+        return ""
+    return f" (judged where the shader's own light reaches: {share:.0%} of the cone)"
+
+
 def reference_shadow(ev: Evidence, pose: Pose) -> np.ndarray:
     """The reference's shadow in the cone, wherever the student's light is (masks' ref_shadow
     holds only the part the student's own light can show)."""

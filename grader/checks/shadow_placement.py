@@ -61,7 +61,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     value = scores[worst]
     msg = (
         f"shadow masks overlap the reference's with IoU {value:.2f} at worst ({worst}); "
-        f"mean {sum(scores.values()) / len(scores):.2f}"
+        f"mean {sum(scores.values()) / len(scores):.2f}{_sm.reach_note(ev)}"
     )
     hint = None
     if value < params["pass"] and contact[worst] >= CONTACT_SHARE:

@@ -58,7 +58,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     loses = _sm.masks(ev, poses[0]).threshold
     msg = (
         f"{value:.0%} of the occluded points are in shadow (they lose at least "
-        f"{loses:.0%} of the light; the reference: 100%)"
+        f"{loses:.0%} of the light; the reference: 100%){_sm.reach_note(ev)}"
     )
     return Measure(
         value,

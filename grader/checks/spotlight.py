@@ -65,8 +65,8 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         pass
     elif outside_share >= NO_CONE:
         msg += (
-            f": points outside the cone get {outside_share:.0%} of the light points inside it "
-            "get (for their n.l and colour): there is no cone"
+            f": outside the cone the light is {outside_share:.0%} as strong as inside it "
+            "(for each point's n.l and colour): the cone is gone"
         )
         found = ("spotlight-dropped",)
     elif out >= max(lit, scaled):

@@ -78,6 +78,18 @@ CLASSES = [
         _edit(NM, r"max\(dot\(n, l\), 0\.0\)", "(dot(n, l) * 0.5 + 0.5)"),
         frozenset({"base_lighting"}),
     ),
+    # the decoded normal negated (a LearnOpenGL-derived shader's "why is it inverted??"): light
+    # on the side turned away only, no diffuse law of the right normal's
+    Deviation(
+        "decoded normal negated",
+        "normal-mapping",
+        _edit(
+            NM,
+            r"normalize\(tbn \* \(texture\(normalMap, uv\)\.rgb \* 2\.0 - 1\.0\)\)",
+            "normalize(tbn * -(texture(normalMap, uv).rgb * 2.0 - 1.0))",
+        ),
+        frozenset({"normal_map"}),
+    ),
     Deviation(
         "half-Lambert squared (Valve)",
         "normal-mapping",

@@ -151,7 +151,8 @@ HINGE_KNOTS = (0.05, 0.1, 0.2, 0.3, 0.5, 0.7)
 #: lights that side too (half-Lambert n.l * 0.5 + 0.5, wrap lighting) is also still a
 #: function of the right normal.
 BACK_KNOTS = (0.0, 0.25, 0.5)
-HINGES = tuple(f"H{t:g}" for t in HINGE_KNOTS) + tuple(f"B{u:g}" for u in BACK_KNOTS)
+BACK_HINGES = tuple(f"B{u:g}" for u in BACK_KNOTS)
+HINGES = tuple(f"H{t:g}" for t in HINGE_KNOTS) + BACK_HINGES
 #: The diffuse term under a light that falls off with the distance d (d0/d and (d0/d)^2, d0
 #: the pose's mean distance), for a fit that allows an attenuation of the student's own.
 FALLOFF = ("F1", "F2")

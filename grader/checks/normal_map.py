@@ -53,6 +53,13 @@ KEEP = 0.9
 RELIEF_HIGHLIGHT = 0.01
 
 
+#: The side turned away from the light (the right normal's n.l below -BEHIND_NL) may not get
+#: more than this share of the reference's diffuse light on the side facing it (n.l above
+#: BEHIND_NL) from the fit's back hinges. Measured at the worst pose: half-Lambert and an
+#: unclamped n.l -0.25 to -0.63 (they darken towards the back), the right normal with the
+#: student's own weights, curves or textures up to 0.12, the template 0.12; a negated normal 2.6.
+BEHIND_NL = 0.25
+BRIGHTER_BEHIND = 0.3
 #: Above this share of pixels with negative light the measure depends on base_lighting's
 #: clamp (the same bound base_lighting's pass threshold puts on it).
 NEGATIVE_SHARE = 0.05
@@ -71,7 +78,12 @@ def _residual(
     """Per covered pixel: the absolute colour the fit to ``model`` leaves over, at the
     relief's scale; NaN where a highlight is (left out) or among the largest (1 - KEEP)."""
     cov = ev.covered(pose)
-    _, obs, fitted = _nm.fit(ev, renders, "diffuse", pose, model, use)
+    coef, obs, fitted = _nm.fit(ev, renders, "diffuse", pose, model, use)
+    if _lit_from_behind(ev, coef, pose, model, use):
+        # light only where the right normal faces away is no diffuse law of that normal (a
+        # negated normal): the shading must be explained without the side turned away
+        use = tuple(u for u in use if u not in _nm.BACK_HINGES)
+        _, obs, fitted = _nm.fit(ev, renders, "diffuse", pose, model, use)
     out = np.full(len(obs), np.nan, np.float32)
     if not len(obs):
         return out
@@ -85,6 +97,27 @@ def _residual(
     kept = outside[np.argpartition(smooth[outside], k - 1)[:k]] if k < len(outside) else outside
     out[kept] = smooth[kept]
     return out
+
+
+def _lit_from_behind(
+    ev: Evidence, coef: np.ndarray, pose: Pose, model: str, use: tuple[str, ...]
+) -> bool:
+    """Whether the fit lights the side of the right normal turned away from the light more
+    than BRIGHTER_BEHIND of the light its front gets: half-Lambert and wrap lighting darken
+    towards the back (their back hinges weigh less than nothing), a negated normal lights it."""
+    back = [i for i, u in enumerate(use) if u in _nm.BACK_HINGES]
+    unclamped = _nm.lambert(ev, pose)
+    if not back or unclamped is None:
+        return False
+    terms = _nm.hinges(ev, model, pose)
+    behind = sum(coef[:, i][None, :] * terms[use[i]] for i in back)  # (covered px, 3)
+    away = unclamped < -BEHIND_NL
+    front = unclamped > BEHIND_NL
+    if away.sum() < FACE_PIXELS // 10 or not front.any():
+        return False
+    d = _nm.bases(ev, model, "diffuse", pose)["D"]
+    scale = float(d[front].mean())
+    return scale > 1e-4 and float(np.asarray(behind)[away].mean()) > BRIGHTER_BEHIND * scale
 
 
 def _sums(ev: Evidence, res: dict[str, np.ndarray]) -> tuple[float, np.ndarray]:

@@ -255,13 +255,13 @@ class Diagnoser:
         variant, less = self.features[check]
         at = self.at[variant]
         w = self.weights[at] / max(float(self.weights[at].sum()), 1e-12)
-
         names = [n for n in self.names if not n.startswith("pair:")]
-        rows = [self.index[n] for n in names]
-        theirs = self.stack[rows][:, at].astype(np.float32)
+        rows = np.array([self.index[n] for n in names])
+        # only the pixels compared are copied out of the stack, not every render of each set
+        theirs = self.stack[np.ix_(rows, at)].astype(np.float32)
         own = mine[at].astype(np.float32)
         if less is not None:
-            theirs -= self.stack[rows][:, self.at[less]]
+            theirs -= self.stack[np.ix_(rows, self.at[less])]
             own = own - mine[self.at[less]]
         dist = np.abs(theirs - own[None]).sum(axis=-1) @ w
         return {n: float(d) for n, d in zip(names, dist, strict=True)}

@@ -107,6 +107,21 @@ class Evidence:
             self.once(("covered", pose.name), lambda: self.gbuffer[pose.name][..., 3] > 0.5)
         )
 
+    def albedo(self, pose: Pose) -> np.ndarray:
+        """Surface colour per pixel, from a reference's ambient-only render (kAmbient * albedo)."""
+        from grader import metrics
+
+        ref = next(iter(self.refs.values()))
+        return np.asarray(
+            self.once(
+                ("albedo", pose.name),
+                lambda: (
+                    metrics.finite(ref.at("ambient", pose))[..., :3]
+                    / self.uniform("ambient", "kAmbient")
+                ),
+            )
+        )
+
 
 @dataclass(frozen=True)
 class Measure:

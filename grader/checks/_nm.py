@@ -11,19 +11,6 @@ from grader.scene import Pose
 SHADING_LIT = 0.05  # reference shading max(n.l, 0) above which a pixel counts as lit
 
 
-def albedo(ev: Evidence, pose: Pose) -> np.ndarray:
-    """Surface colour per pixel, from a reference's ambient-only render (kAmbient * albedo)."""
-    ref = next(iter(ev.refs.values()))
-    return np.asarray(
-        ev.once(
-            ("albedo", pose.name),
-            lambda: (
-                metrics.finite(ref.at("ambient", pose))[..., :3] / ev.uniform("ambient", "kAmbient")
-            ),
-        )
-    )
-
-
 def shading(ev: Evidence, renders: RenderSet, pose: Pose) -> np.ndarray:
     """The diffuse factor max(n.l, 0) a shader applied: (diffuse - ambient) / (kD * albedo * light)."""
     key = ("shading", id(renders), pose.name)
@@ -34,7 +21,7 @@ def shading(ev: Evidence, renders: RenderSet, pose: Pose) -> np.ndarray:
             - metrics.finite(renders.at("ambient", pose))[..., :3]
         )
         light = np.array(ev.uniform("diffuse", "lightColor"), np.float32)
-        base = albedo(ev, pose) * ev.uniform("diffuse", "kDiffuse") * light
+        base = ev.albedo(pose) * ev.uniform("diffuse", "kDiffuse") * light
         lum_base = base @ metrics.LUMA
         s = np.where(lum_base > 1e-3, (d @ metrics.LUMA) / np.maximum(lum_base, 1e-3), 0.0)
         store[key] = np.asarray(s, np.float32)
@@ -172,7 +159,7 @@ def bases(ev: Evidence, ref_name: str, variant: str, pose: Pose) -> dict[str, np
         a = px(ref.at("ambient", pose))
         d = px(ref.at("diffuse", pose)) - a
         s = px(ref.at("specular2" if variant == "specular2" else "specular", pose))
-        alb = np.maximum(albedo(ev, pose)[cov], 1e-3)
+        alb = np.maximum(ev.albedo(pose)[cov], 1e-3)
         lam = d / alb * float(np.mean(alb))  # the bumped Lambert factor, texture divided out
         return {"A": a, "D": d, "S": s, "L": lam}
 
@@ -185,7 +172,7 @@ def hinges(ev: Evidence, ref_name: str, pose: Pose) -> dict[str, np.ndarray]:
 
     def make() -> dict[str, np.ndarray]:
         cov = ev.covered(pose)
-        alb = np.maximum(albedo(ev, pose)[cov], 1e-3)
+        alb = np.maximum(ev.albedo(pose)[cov], 1e-3)
         nl = shading(ev, ev.reference(ref_name), pose)[cov][:, None]
         out = {f"H{t:g}": alb * np.maximum(t - nl, 0.0) for t in HINGE_KNOTS}
         unclamped = lambert(ev, pose)

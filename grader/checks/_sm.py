@@ -65,16 +65,10 @@ class Masks:
     shadow_inner: np.ndarray  # ref_shadow more than EDGE_PX pixels from any lit point
     outside: np.ndarray  # covered & outside the cone: ambient only
     direct: np.ndarray  # luminance of the direct light (unshadowed minus ambient), reference
-    darkening: np.ndarray  # share of their own direct light the student's pixel lost (1 = ambient)
-    student_shadow: np.ndarray  # cone & darkening > threshold
+    student_shadow: np.ndarray  # cone & the student's darkening > threshold
     threshold: float  # STUDENT_SHADOW of the depth of the student's own shadows
     depth: float  # the depth of the student's own shadows (shadow_depth)
-    shows: np.ndarray  # cone & the student's own direct light can show a shadow (SHOWS)
-    own_direct: np.ndarray  # the student's own direct light, unshadowed (luminance)
-    own_ambient: np.ndarray  # the student's ambient term, luminance (see the module's docstring)
-    ambient_usable: np.ndarray  # where own_ambient is their kDiffuse = 0 render itself
-    #: the student's ambient term in colour where a render of theirs gives it (NaN elsewhere)
-    ambient_rgb: np.ndarray
+    light: OwnLight  # the student's own light at this pose
 
 
 def unshadowed(ev: Evidence, pose: Pose) -> np.ndarray:
@@ -150,15 +144,10 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
             shadow_inner=f["shadow_inner"] & shows,
             outside=f["outside"],
             direct=f["direct"],
-            darkening=light.darkening,
             student_shadow=f["cone"] & (light.darkening > threshold),
             threshold=threshold,
             depth=depth,
-            shows=shows,
-            own_direct=light.direct,
-            own_ambient=light.ambient,
-            ambient_usable=light.ambient_usable,
-            ambient_rgb=light.ambient_rgb,
+            light=light,
         )
     m: Masks = ev.cache[key]
     return m
@@ -167,7 +156,7 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
 def reach_note(ev: Evidence) -> str:
     """Said beside a shadow check's value when the student's own light shows shadows in only
     part of the cone (SHOWS): the value holds for that part."""
-    shows = sum(int(masks(ev, p).shows.sum()) for p in ev.canonical)
+    shows = sum(int(own_light(ev, p).shows.sum()) for p in ev.canonical)
     cone = sum(int(masks(ev, p).cone.sum()) for p in ev.canonical)
     share = shows / cone if cone else 1.0
     if share >= 0.9:

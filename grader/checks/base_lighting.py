@@ -97,7 +97,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
                 "at_c": at[1],
                 "r_amb": px(ref.at("ambient", pose)),
                 "r_dif": px(ref.at("diffuse", pose)),
-                "alb": px(_nm.albedo(ev, pose)) * light,
+                "alb": px(ev.albedo(pose)) * light,
                 "unlit": np.asarray(~_nm.lit_mask(ev, pose)[at]),
                 "away": _away(ev, pose, keep),
             }

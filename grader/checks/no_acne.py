@@ -28,7 +28,9 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     shadows = 0
     for pose in ev.canonical + ev.stress:
         m = _sm.masks(ev, pose)
-        shares[pose.name] = metrics.masked_mean(m.darkening > params["darkening"], m.lit_inner)
+        shares[pose.name] = metrics.masked_mean(
+            m.light.darkening > params["darkening"], m.lit_inner
+        )
         shadows += int(m.student_shadow.sum()) if pose in ev.canonical else 0
     worst = metrics.worst(shares, higher_is_better=False)
     value = shares[worst]

@@ -52,17 +52,17 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         both = m.shadow_inner & m.student_shadow
         pixels += int(both.sum())
         full = ev.student.at("full", pose)
-        shares.append((metrics.luminance(full)[both], m.own_ambient[both], m.own_direct[both]))
-        known = np.isfinite(m.ambient_rgb[..., 0])
-        rgb = metrics.abs_diff(full[..., :3], np.where(known[..., None], m.ambient_rgb, 0.0))
-        lum = np.abs(metrics.luminance(full) - m.own_ambient)
+        shares.append((metrics.luminance(full)[both], m.light.ambient[both], m.light.direct[both]))
+        known = np.isfinite(m.light.ambient_rgb[..., 0])
+        rgb = metrics.abs_diff(full[..., :3], np.where(known[..., None], m.light.ambient_rgb, 0.0))
+        lum = np.abs(metrics.luminance(full) - m.light.ambient)
         e_white = metrics.masked_mean(np.where(known, rgb, lum), both)
         # under a tinted light, colour by colour: ambient light tinted by lightColor in shadow
         # is the same as the ambient term under a white light
         tinted = metrics.abs_diff(
             ev.student.at("scaled", pose), ev.student.at("scaled_ambient", pose)
         )
-        e_tint = metrics.masked_mean(tinted, both & m.ambient_usable)
+        e_tint = metrics.masked_mean(tinted, both & m.light.ambient_usable)
         worst[pose.name] = "tinted" if e_tint > e_white else "white"
         err += max(e_white, e_tint)
         scale += metrics.masked_mean(m.direct, m.cone, empty=1.0)

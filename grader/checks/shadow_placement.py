@@ -38,11 +38,14 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     scores, contact = {}, {}
     for pose in ev.canonical:
         m = _sm.masks(ev, pose)
-        if not m.shows.any():  # the student's own light reaches nothing here: spotlight's
+        if not m.light.shows.any():  # the student's own light reaches nothing here: spotlight's
             continue
-        edge = (m.ref_shadow | m.ref_lit) & ~m.lit_inner & ~m.shadow_inner
-        soft = (m.darkening > _sm.FAINT * m.depth) & (m.darkening < (1.0 - _sm.FAINT) * m.depth)
-        decided = (m.ref_shadow | m.ref_lit) & ~(edge & soft)
+        judged = m.ref_shadow | m.ref_lit
+        edge = judged & ~m.lit_inner & ~m.shadow_inner
+        soft = (m.light.darkening > _sm.FAINT * m.depth) & (
+            m.light.darkening < (1.0 - _sm.FAINT) * m.depth
+        )
+        decided = judged & ~(edge & soft)
         scores[pose.name] = metrics.iou(m.student_shadow & decided, m.ref_shadow & decided)
         missed = m.ref_shadow & ~m.student_shadow
         near = missed & (ev.gbuffer[pose.name][..., 0] >= CONTACT_BELOW)

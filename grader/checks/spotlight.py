@@ -92,17 +92,15 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
 
 def _light_outside(ev: Evidence) -> float:
     """The student's own light outside the cone as a share of theirs inside the inner cone,
-    each point's for its n.l and albedo (the reference's ambient over kAmbient): medians over
+    each point's for its n.l and albedo (Evidence.albedo): medians over
     the canonical poses' points facing the light. 0 when there are too few points to tell."""
-    ka = float(ev.uniform("full", "kAmbient"))
-    ref = next(iter(ev.refs.values()))
     inside, outside = [], []
     for pose in ev.canonical:
         m = _sm.masks(ev, pose)
         g = metrics.finite(ev.gbuffer[pose.name])
         facing = (g[..., 3] > 0.5) & (g[..., 2] > FACING)
-        albedo = metrics.luminance(ref.at("ambient", pose)) / max(ka, 1e-6)
-        strength = m.own_direct / np.maximum(g[..., 2] * albedo, 1e-3)
+        albedo = metrics.luminance(ev.albedo(pose))
+        strength = m.light.direct / np.maximum(g[..., 2] * albedo, 1e-3)
         inside.append(strength[facing & (g[..., 1] > INSIDE)])
         outside.append(strength[facing & (g[..., 1] < 0.01)])
     a, b = np.concatenate(inside), np.concatenate(outside)

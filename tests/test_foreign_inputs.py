@@ -29,38 +29,38 @@ def graders() -> Iterator[dict[str, Grader]]:
         g.close()
 
 
-def test_a_cube_sampler_of_ones_own_leaves_the_render(graders: dict[str, Grader]) -> None:
-    """An environment map the grader does not bind (NVIDIA's bump-reflect material): left on
-    texture unit 0 beside diffuseMap's 2D texture, every draw failed and the renders were
-    black, which normal_map then passed with an error of 0."""
-    src = edited(
-        NM,
-        (r"out vec4 fragColor;", "out vec4 fragColor;\nuniform samplerCube envMap;"),
+#: Samplers of the shader's own, each with the use it was written for: every one reads a black
+#: texture of its type on a unit of its own. A cube map (NVIDIA's bump-reflect material) left on
+#: texture unit 0 beside diffuseMap's 2D texture made every draw fail and the renders black,
+#: which normal_map then passed with an error of 0; a 2D one read diffuseMap.
+OWN_SAMPLERS = {
+    "samplerCube": (
+        "uniform samplerCube envMap;",
         (
             r"fragColor = vec4\(ambient \+ diffuse \+ specular, 1\.0\);",
             "fragColor = vec4(ambient + diffuse + specular + texture(envMap, n).rgb, 1.0);",
         ),
-    )
-    report = graders["glsl"].grade(source=src, submission="env.frag").report
-    assert report.score == report.max_score, (
-        f"{report.score}: {[c.message for c in report.checks if not c.passed]}"
-    )
-
-
-def test_a_2d_sampler_of_ones_own_reads_black_not_the_diffuse_map(
-    graders: dict[str, Grader],
-) -> None:
-    src = edited(
-        NM,
-        (r"out vec4 fragColor;", "out vec4 fragColor;\nuniform sampler2D glossMap;"),
+    ),
+    "sampler2D": (
+        "uniform sampler2D glossMap;",
         (
             r"vec3 albedo = texture\(diffuseMap, uv\)\.rgb;",
             "vec3 albedo = texture(diffuseMap, uv).rgb * (1.0 + texture(glossMap, uv).r);",
         ),
-    )
-    report = graders["glsl"].grade(source=src, submission="gloss.frag").report
+    ),
+}
+
+
+@pytest.mark.parametrize("kind", sorted(OWN_SAMPLERS))
+def test_a_sampler_of_ones_own_reads_black_and_leaves_the_render(
+    graders: dict[str, Grader], kind: str
+) -> None:
+    declaration, use = OWN_SAMPLERS[kind]
+    src = edited(NM, (r"out vec4 fragColor;", f"out vec4 fragColor;\n{declaration}"), use)
+    report = graders["glsl"].grade(source=src, submission=f"{kind}.frag").report
     assert report.score == report.max_score, (
-        f"the sampler read a texture: {report.score}: {[c.message for c in report.checks if not c.passed]}"
+        f"{kind}: the sampler read a texture or broke the draws: {report.score}: "
+        f"{[c.message for c in report.checks if not c.passed]}"
     )
 
 

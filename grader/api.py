@@ -397,9 +397,7 @@ def check(
     A student's failure (unreadable file, compile error, timeout) is a report; a wrong call
     (missing file, unknown exercise, broken rubric) raises UsageError / ConfigError.
     """
-    from grader import worker
-    from grader.rubric import load_rubric
-    from grader.scoring import failure_report
+    from grader import worker  # no numpy in this process: the worker has the checks
 
     if not path.exists():
         raise UsageError(f"no such file: {path}")
@@ -425,13 +423,7 @@ def check(
             entry=entry,
             extra_poses=extra_poses,
         )
-        report = failure_report(
-            exercise=settings.exercise,
-            submission=name,
-            status="invalid_input",
-            message=str(exc),
-            rubric=load_rubric(settings.exercise, rubric),
-        )
+        report = _failure(settings, name, "invalid_input", str(exc))
         _write_html(html, report)
         return report
     settings = Settings(
@@ -443,32 +435,35 @@ def check(
         entry=entry,
         extra_poses=extra_poses,
     )
-    rules = load_rubric(settings.exercise, rubric)  # a broken rubric is the caller's: exit 2 now
-    settings.check_data()
+    settings.check_data()  # a broken rubric or poses file is the caller's: exit 2 now
     try:
         answer = worker.grade_in_worker(settings, source=data, submission=name, html=html)
         return Report.from_json(answer)
     except worker.ChildTimeout as exc:
-        report = failure_report(
-            exercise=settings.exercise,
-            submission=name,
-            status="timeout",
-            rubric=rules,
-            message=str(exc),
-            time_limit=exc.limit,
-        )
+        report = _failure(settings, name, "timeout", str(exc), time_limit=exc.limit)
     except worker.ChildFailed as exc:
         if exc.kind in OUR_ERRORS:  # broken scene data, no EGL: ours, exit 2, one line
             raise GraderError(str(exc).split(": ", 1)[-1]) from exc
-        report = failure_report(
-            exercise=settings.exercise,
-            submission=name,
-            status="internal_error",
-            message=f"the grader failed on this file: {exc}",
-            rubric=rules,
+        report = _failure(
+            settings, name, "internal_error", f"the grader failed on this file: {exc}"
         )
     _write_html(html, report)
     return report
+
+
+def _failure(settings: Settings, name: str, status: str, message: str, **more: Any) -> Report:
+    """The report of a file that was not graded, under the run's rubric."""
+    from grader.rubric import load_rubric
+    from grader.scoring import failure_report
+
+    return failure_report(
+        exercise=settings.exercise,
+        submission=name,
+        status=status,
+        message=message,
+        rubric=load_rubric(settings.exercise, settings.rubric),
+        **more,
+    )
 
 
 def _write_html(path: Path | None, report: Report) -> None:

@@ -8,7 +8,9 @@ threshold in a check module re-grades a rerun instead of keeping stale grades.
 from __future__ import annotations
 
 import hashlib
+import os
 from collections.abc import Iterable
+from fnmatch import fnmatch
 from functools import cache
 from pathlib import Path
 
@@ -20,8 +22,14 @@ SOURCE_PATTERNS = ("*.py", "*.j2", "*.css", "*.json")
 
 
 def _files(folder: Path, patterns: Iterable[str]) -> list[Path]:
-    found = {f for p in patterns for f in folder.rglob(p) if f.is_file()}
-    return sorted(f for f in found if "__pycache__" not in f.parts)
+    """The files under ``folder`` whose names match a pattern, in a stable order; one walk of
+    the tree (a glob per pattern walked it once each: half of a cold ``check``'s digest time)."""
+    pats = tuple(patterns)
+    found = []
+    for root, dirs, names in os.walk(folder):
+        dirs[:] = [d for d in dirs if d != "__pycache__"]
+        found += [Path(root, n) for n in names if any(fnmatch(n, p) for p in pats)]
+    return sorted(found)
 
 
 def files_digest(files: Iterable[Path], *, root: Path) -> str:

@@ -153,7 +153,7 @@ license = "MIT"
 dependencies = [{dependencies}]
 
 [project.scripts]
-shader-grader = "grader.cli:main"
+shader-grader = "grader.launch:main"
 
 [tool.setuptools.packages.find]
 include = ["grader*"]

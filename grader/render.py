@@ -16,7 +16,7 @@ import numpy as np
 
 from grader import geometry, gl
 from grader.errors import ConfigError
-from grader.scene import Pose, Scene, TextureSpec, UniformValue, pose_uniforms
+from grader.scene import ObjectSpec, Pose, Scene, TextureSpec, UniformValue, pose_uniforms
 from grader.shaders import assemble
 
 TEXTURE_UNITS = {"diffuseMap": 0, "normalMap": 1, "shadowMap": 1}
@@ -190,6 +190,10 @@ class DepthMaps:
         arraystore.save(self.path, self._stored)
 
 
+#: _nearest_lod's values: (object's mesh and rotation, size, camera, canonical poses) -> level
+_NEAREST_LOD: dict[tuple[Any, ...], float] = {}
+
+
 class Renderer:
     """The scene's geometry and textures on the GPU, and the passes to draw them."""
 
@@ -227,7 +231,7 @@ class Renderer:
             # image textures start at the level seen (base_level); the procedural checkers
             # are squares of 16 texels whose levels all look alike until a square is subpixel
             files = any(spec.file is not None for spec in obj.textures.values())
-            lod = self._nearest_lod(mesh, model) if files else float("inf")
+            lod = self._nearest_lod(mesh, model, obj) if files else float("inf")
             for name, spec in obj.textures.items():
                 levels = texture_levels(spec, normals=name == "normalMap")
                 base = base_level(levels, lod) if spec.file is not None else 0
@@ -263,17 +267,21 @@ class Renderer:
             n = scene.light.shadow_map_size
             self._depth_target = self.res.add(gl.FloatTarget(ctx, (n, n), components=1))
 
-    def _nearest_lod(self, mesh: geometry.Mesh, model: np.ndarray) -> float:
-        """The smallest mip level (of a one-texel-per-uv texture) any canonical pose shows."""
-        proj = geometry.perspective(
-            self.scene.camera.fov, 1.0, self.scene.camera.near, self.scene.camera.far
-        )
-        return min(
-            geometry.min_texture_lod(
-                mesh, model, proj @ geometry.look_at(p.eye, p.target), p.eye, self.size
+    def _nearest_lod(self, mesh: geometry.Mesh, model: np.ndarray, obj: ObjectSpec) -> float:
+        """The smallest mip level (of a one-texel-per-uv texture) any canonical pose shows;
+        once per process for the renderers of one scene (the Grader's and the diagnoser's)."""
+        cam = self.scene.camera
+        poses = tuple((p.eye, p.target) for p in self.scene.select("canonical"))
+        key = (repr(obj.mesh), repr(obj.rotation), self.size, cam.fov, cam.near, cam.far, poses)
+        if key not in _NEAREST_LOD:
+            proj = geometry.perspective(cam.fov, 1.0, cam.near, cam.far)
+            _NEAREST_LOD[key] = min(
+                geometry.min_texture_lod(
+                    mesh, model, proj @ geometry.look_at(eye, target), eye, self.size
+                )
+                for eye, target in poses
             )
-            for p in self.scene.select("canonical")
-        )
+        return _NEAREST_LOD[key]
 
     # -- programs ---------------------------------------------------------------------------
 

@@ -70,11 +70,13 @@ class Settings:
     def check_data(self) -> None:
         """Read the caller's own files (rubric, private poses) now: a broken one is a
         ConfigError naming file and key before any worker starts."""
-        from grader.rubric import load_rubric
-        from grader.scene import load_scene, with_extra_poses
+        if self.rubric is not None:  # ours are tested; loading one costs numpy's import
+            from grader.rubric import load_rubric
 
-        load_rubric(self.exercise, self.rubric)
+            load_rubric(self.exercise, self.rubric)
         if self.extra_poses is not None:
+            from grader.scene import load_scene, with_extra_poses
+
             with_extra_poses(load_scene(self.exercise), self.extra_poses)
 
     def replace(self, **changes: Any) -> Settings:

@@ -45,9 +45,9 @@ import time
 import traceback
 from collections.abc import Callable
 from pathlib import Path
-from typing import IO, Any
+from typing import IO, Any, NoReturn
 
-from grader import gl, limits
+from grader import limits
 from grader.limits import TimeLimit
 from grader.settings import Settings
 
@@ -271,6 +271,31 @@ def main() -> int:
     return serve(sys.stdin.buffer, answers)
 
 
+def child_main(
+    requests: int, answers: int, *, close: tuple[int, ...], preload: bool = False
+) -> NoReturn:
+    """A forked worker's whole life: its own session, its stdout on stderr, :func:`serve` on
+    the two pipes, then exit; never returns into the caller's code. ``preload``: import the
+    default factory's module before the first request arrives (grader.launch)."""
+    code = 70
+    try:
+        os.setsid()
+        for fd in close:
+            os.close(fd)
+        os.dup2(2, 1)
+        sys.stdout = sys.stderr
+        _become_worker()
+        if preload:
+            with contextlib.suppress(Exception):  # serve reports it, if the request needs it
+                importlib.import_module(DEFAULT_FACTORY.split(":")[0])
+        with os.fdopen(requests, "rb") as ins, os.fdopen(answers, "wb") as outs:
+            code = serve(ins, outs)
+    except BaseException:
+        traceback.print_exc()
+    finally:
+        os._exit(code)  # skip atexit and GL teardown: the parent has its answer
+
+
 # -- the parent's side ------------------------------------------------------------------------
 
 
@@ -336,21 +361,8 @@ class WorkerProcess:
         to_r, to_w = os.pipe()
         from_r, from_w = os.pipe()
         pid = os.fork()
-        if pid == 0:  # the child: never returns into the caller's code
-            code = 70
-            try:
-                os.setsid()
-                os.close(to_w)
-                os.close(from_r)
-                os.dup2(2, 1)
-                sys.stdout = sys.stderr
-                _become_worker()
-                with os.fdopen(to_r, "rb") as requests, os.fdopen(from_w, "wb") as answers:
-                    code = serve(requests, answers)
-            except BaseException:
-                traceback.print_exc()
-            finally:
-                os._exit(code)  # skip atexit and GL teardown: the parent has its answer
+        if pid == 0:
+            child_main(to_r, from_w, close=(to_w, from_r))
         os.close(to_r)
         os.close(from_w)
         return cls(pid, to_w, from_r)
@@ -458,7 +470,7 @@ def _one_shot(setup: dict[str, Any], request: dict[str, Any], wall: float | None
     """Start a worker, send it one request, return its answer's value; always kill it.
     ``wall``: seconds for the answer once the worker is ready; None: the backstop of the time
     limit the worker states (its CPU limit is the kernel's to enforce)."""
-    worker = WorkerProcess.spawn() if gl.context_created() else WorkerProcess.fork()
+    worker = _start_one_shot()
     deadline = time.monotonic() + STARTUP_TIMEOUT
     limit: TimeLimit | None = None
     started = 0.0
@@ -513,6 +525,17 @@ def _one_shot(setup: dict[str, Any], request: dict[str, Any], wall: float | None
     finally:
         sel.close()
         worker.kill()
+
+
+def _start_one_shot() -> WorkerProcess:
+    """The worker the console script forked at start (grader.launch), else a new one."""
+    from grader import launch
+
+    started = launch.take()
+    if started is not None:
+        return WorkerProcess(*started)
+    gl = sys.modules.get("grader.gl")  # not imported: no context made (and no numpy needed)
+    return WorkerProcess.spawn() if gl and gl.context_created() else WorkerProcess.fork()
 
 
 def stated_limit(ready: dict[str, Any]) -> TimeLimit | None:

@@ -327,12 +327,14 @@ class Diagnoser:
         picture is part of the student's), never the one named to explain ``failed``."""
         mine = self.student(prepared, tone)
         dist = self.distances(mine)
+        code = strip_comments(prepared.glsl)
         usable = [
             m
             for m in self.mistakes
-            if (not m.language or m.language == language) and not set(m.checks) & passed
+            if (not m.language or m.language == language)
+            and not set(m.checks) & passed
+            and m.fits(code)  # one whose premise the code lacks cannot be the student's
         ]
-        code = strip_comments(prepared.glsl)
         named = self._select(dist, failed, language, usable, code, found)
         if not named and "image_match" in failed:
             # constants of the student's own may hide a mistake made besides them (not when

@@ -36,8 +36,9 @@ def reference_files(exercise: str) -> dict[str, Path]:
 READING_MARK = re.compile(r"^(\s*)(.*?)\s*//\s*(reading|analysis)\s+([\w-]+):\s*(.*?)\s*$")
 #: The analyses a reference file may mark (``// analysis <name>: <code>``): the first
 #: reference rendered with that line is a G-buffer of the right normal's values. "lambert":
-#: its n.l unclamped (the checks see the reference's clamped one in its renders).
-ANALYSES = ("lambert",)
+#: its n.l unclamped (the checks see the reference's clamped one in its renders); "depth":
+#: the depth the lab's shadow test compares, viewPosLight.z / xMaxDepth.
+ANALYSES = ("lambert", "depth")
 
 
 def reading_source(text: str, reading: str, *, file: Path, kind: str = "reading") -> str:

@@ -10,13 +10,21 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import Any
 
 import numpy as np
 
 from grader import geometry, gl
 from grader.errors import ConfigError
-from grader.scene import ObjectSpec, Pose, Scene, TextureSpec, UniformValue, pose_uniforms
+from grader.scene import (
+    FLAT_MAPS,
+    ObjectSpec,
+    Pose,
+    Scene,
+    TextureSpec,
+    UniformValue,
+    pose_uniforms,
+)
 from grader.shaders import assemble
 
 TEXTURE_UNITS = {"diffuseMap": 0, "normalMap": 1, "shadowMap": 1}
@@ -417,13 +425,9 @@ class Renderer:
         n = t.size[0]
         return np.frombuffer(t.color.read(), dtype=np.float32).reshape(n, n)
 
-    #: What a flat shadow map stores: "empty" the far end (xMaxDepth: nothing is occluded),
-    #: "occluded" the light's own position (everything is).
-    FLAT_MAPS: ClassVar[dict[str, float]] = {"empty": 1.0, "occluded": 0.0}
-
     def _flat_map(self, kind: str) -> Any:
         if kind not in self._flat_maps:
-            data = np.full(1, self.FLAT_MAPS[kind], "f4").tobytes()
+            data = np.full(1, FLAT_MAPS[kind], "f4").tobytes()
             tex = self.res.add(self.ctx.texture((1, 1), 1, data, dtype="f4"))
             tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
             self._flat_maps[kind] = tex
@@ -442,8 +446,9 @@ class Renderer:
     ) -> np.ndarray:
         """One float image (H, W, 4), top row first, of ``prog`` at ``pose``.
 
-        ``shadow_map``: "scene" binds the pose's depth map; "empty" and "occluded" a flat map
-        (FLAT_MAPS) under which a correct test shadows nothing / everything.
+        ``shadow_map``: "scene" binds the pose's depth map; "empty", "occluded" and "probe" a
+        flat map (scene.FLAT_MAPS): a correct test shadows nothing / everything / what lies
+        behind the probe's depth.
         ``samplers`` maps texture names to an HLSL submission's sampler states (filter, address).
         ``texture_filter="nearest"`` reads the image textures unfiltered, as texelFetch does.
         """

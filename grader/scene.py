@@ -20,6 +20,13 @@ PASSES = ("shadow_depth", "main")
 MESH_KINDS = ("cube", "box", "logo")
 
 
+#: What a variant's flat shadow map stores (``shadow_map:``): "empty" the far end (xMaxDepth:
+#: nothing is occluded), "occluded" the light's own position (everything is), "probe" a depth in
+#: the middle of the room's (0.17-0.38 of xMaxDepth in the cone): under it every lookup reads
+#: the same value, so what a test shadows there depends on the depth it compares alone.
+FLAT_MAPS = {"empty": 1.0, "occluded": 0.0, "probe": 0.27}
+
+
 @dataclass(frozen=True)
 class TextureSpec:
     """A texture file (PNG under the scene folder) or a small generated checker."""
@@ -98,7 +105,7 @@ class Scene:
     poses: tuple[Pose, ...]
     variants: dict[str, dict[str, UniformValue]]
     stress_variants: tuple[str, ...]
-    shadow_maps: dict[str, str]  # variant -> "empty" / "occluded" flat shadow map (else "scene")
+    shadow_maps: dict[str, str]  # variant -> "empty" / "occluded" / "probe" flat map (else "scene")
     digest: str
     readings: tuple[Reading, ...] = ()
 
@@ -317,7 +324,7 @@ def load_scene(exercise: str, *, root: Path | None = None, name: str = "scene") 
     for k in list(vnode.data):
         sub = vnode.node(k)
         if sub.has("shadow_map"):
-            kind = sub.choice("shadow_map", ("empty", "occluded", "scene"))
+            kind = sub.choice("shadow_map", (*FLAT_MAPS, "scene"))
             sub.data.pop("shadow_map")
             if kind != "scene":
                 flat[k] = kind

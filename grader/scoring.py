@@ -12,7 +12,7 @@ from typing import Any
 
 from grader import __version__, checks
 from grader.checks import Evidence, Measure
-from grader.report.model import STATUSES, CheckResult, CompileError, Report
+from grader.report.model import STATUSES, CheckResult, CompileError, Diagnosis, Report
 from grader.rubric import Rubric, load_rubric
 from grader.shaders import CompileFailure
 
@@ -175,6 +175,7 @@ def graded_report(
     **more: Any,
 ) -> Report:
     score, passed = total(results, rubric)
+    results = _causes_diagnosed(results, more.get("diagnoses", ()))
     return Report(
         exercise=exercise,
         submission=submission,
@@ -186,6 +187,21 @@ def graded_report(
         grader_version=__version__,
         checks=results,
         **more,
+    )
+
+
+def _causes_diagnosed(
+    results: tuple[CheckResult, ...], diagnoses: tuple[Diagnosis, ...]
+) -> tuple[CheckResult, ...]:
+    """A check not measured because of one that a named mistake explains gives that mistake's
+    fix, not the cause's general hint (a view vector in the wrong space is not "add the
+    specular term")."""
+    fixes = {cid: d.hint for d in reversed(diagnoses) for cid in d.checks}
+    return tuple(
+        dataclasses.replace(c, hint=f"First fix {c.cause}: {fixes[c.cause]}")
+        if c.state == "not_measured" and c.cause in fixes
+        else c
+        for c in results
     )
 
 

@@ -320,6 +320,42 @@ CLASSES = [
         .replace("* albedo * lightColor;", "* albedo;"),
         frozenset({"spotlight"}),
     ),
+    # the far sides of the letters pass the test as lit (the depth pass stores them): an
+    # unclamped n.l makes them darker than the ambient term, which only spotlight looks at
+    Deviation(
+        "diffuse term not clamped (shadow mapping)",
+        "shadow-mapping",
+        _edit(SM, r"max\(dot\(n, l\), 0\.0\)", "dot(n, l)"),
+        frozenset({"spotlight"}),
+    ),
+    # LearnOpenGL's CalcSpotLight: ambient *= intensity; the shadows are still ambient only
+    Deviation(
+        "spot factor on the ambient term too",
+        "shadow-mapping",
+        _edit(
+            SM, r"vec3 ambient = kAmbient \* albedo;", "vec3 ambient = kAmbient * albedo * spot;"
+        ),
+        frozenset({"spotlight"}),
+    ),
+    # the point-light idiom's radial distance against the map's planar depth: lit surfaces
+    # shadow themselves (acne) and the shadows hold the reference's and more
+    Deviation(
+        "radial distance compared with the planar depth",
+        "shadow-mapping",
+        _edit(
+            SM,
+            r"(?<=bool lit = stored >= )viewPosLight\.z / xMaxDepth - 0\.01",
+            "length(worldPos - lightPos) / xMaxDepth - 0.01",
+        ),
+        frozenset({"shadow_placement", "no_acne"}),
+    ),
+    # Blinn-Phong with 4 * shininess (to look like Phong): the highlight's sharpness only
+    Deviation(
+        "Blinn exponent four times shininess",
+        "normal-mapping",
+        _edit(NM, r"shininess\)", "4.0 * shininess)"),
+        frozenset({"specular"}),
+    ),
 ]
 MISTAKES = [
     Deviation(f"mistake {m.id}", ex, m.source, frozenset(m.checks) - {"image_match"}, mistake=m.id)

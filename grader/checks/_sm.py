@@ -27,12 +27,16 @@ import numpy as np
 
 from grader import metrics
 from grader.checks import Evidence
-from grader.scene import Pose
+from grader.scene import FLAT_MAPS, Pose
 
 SHADOWED_BELOW = -0.025
 LIT_ABOVE = 0.002
 SPOT_MIN = 0.5
 NDOTL_MIN = 0.15
+#: Points inside the cone that face away from the light by more than this n.l get the ambient
+#: term alone (the clamped diffuse term is 0 there): the spotlight check looks at them, no
+#: other mask holds them.
+AWAY_NL = 0.05
 DIFFUSE_MIN = 0.05
 #: Share of their own shadows' depth a pixel lost to count as shadowed (for the lab's shadow,
 #: which takes all the direct light away: 45 % of it). Just below a half, so that a shadow with
@@ -52,6 +56,17 @@ SHOWS = 0.25
 #: this share of the cone's points at least (the rest may be out of their own light's reach).
 TAKES_LIGHT = 0.05
 EDGE_PX = 2  # soft shadow edges (PCF) may reach this far into lit surfaces
+#: Under the flat "probe" map (scene.FLAT_MAPS) the lab's test lights the points more than
+#: PROBE_LIT in front of it for every accepted bias (and none), and shadows those more than
+#: PROBE_SHADOWED behind it. A test that shadows at least DEEPER of the first and lights at most
+#: DEEPER_LIGHTS of the second compares a depth larger than the map's (the distance to the
+#: light, clip-space z, a bias of the wrong sign): lit surfaces shadow themselves, whatever
+#: the lookup (every lookup reads the same value there). A reversed test lights the second.
+PROBE_LIT = 0.002
+PROBE_SHADOWED = 0.025
+DEEPER = 0.03
+DEEPER_LIGHTS = 0.2
+PROBE_MIN_PX = 50
 
 
 @dataclass(frozen=True)
@@ -64,6 +79,7 @@ class Masks:
     lit_inner: np.ndarray  # ref_lit more than EDGE_PX pixels from any shadow (soft edges, PCF)
     shadow_inner: np.ndarray  # ref_shadow more than EDGE_PX pixels from any lit point
     outside: np.ndarray  # covered & outside the cone: ambient only
+    away: np.ndarray  # covered, inside the cone, facing away from the light: ambient only
     direct: np.ndarray  # luminance of the direct light (unshadowed minus ambient), reference
     student_shadow: np.ndarray  # cone & the student's darkening > threshold
     threshold: float  # STUDENT_SHADOW of the depth of the student's own shadows
@@ -122,6 +138,7 @@ def _reference_masks(ev: Evidence, pose: Pose) -> dict[str, np.ndarray]:
         & (g[..., 0] < SHADOWED_BELOW)
         & ~metrics.dilate(covered & ~not_lit, EDGE_PX),
         "outside": covered & (g[..., 1] < 0.01),
+        "away": covered & (g[..., 1] > SPOT_MIN) & (g[..., 2] < -AWAY_NL),
         "direct": direct,
         # the share of a point's light that is direct, in the reference
         "direct_share": np.clip(direct / np.maximum(unshadowed, 1e-3), 0.0, 1.0),
@@ -143,6 +160,7 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
             lit_inner=f["lit_inner"] & shows,
             shadow_inner=f["shadow_inner"] & shows,
             outside=f["outside"],
+            away=f["away"],
             direct=f["direct"],
             student_shadow=f["cone"] & (light.darkening > threshold),
             threshold=threshold,
@@ -151,6 +169,40 @@ def masks(ev: Evidence, pose: Pose) -> Masks:
         )
     m: Masks = ev.cache[key]
     return m
+
+
+def compares_deeper(ev: Evidence) -> bool:
+    """Whether the student's test compares a depth larger than the one the map stores (see
+    DEEPER), from their render under the flat probe map; False without the reference's depth
+    analysis (an older kit) or the probe render."""
+    key = ("compares_deeper",)
+    if key not in ev.cache:
+        ev.cache[key] = _compares_deeper(ev)
+    return bool(ev.cache[key])
+
+
+def _compares_deeper(ev: Evidence) -> bool:
+    depths = ev.analyses.get("depth", {})
+    if not depths or ev.scene.shadow_maps.get("probe") != "probe":
+        return False
+    probe = FLAT_MAPS["probe"]
+    dark = lit = n_lit = n_dark = 0
+    for pose in ev.canonical:
+        if pose.name not in depths or ("probe", pose.name) not in ev.student:
+            return False
+        m = masks(ev, pose)
+        z = metrics.finite(depths[pose.name])
+        full = metrics.luminance(ev.student.at("probe", pose))
+        own = metrics.luminance(unshadowed(ev, pose))
+        loses = (own - full) / np.maximum(m.light.direct, 1e-3) > m.threshold
+        front = m.light.shows & (z < probe - PROBE_LIT)
+        behind = m.light.shows & (z > probe + PROBE_SHADOWED)
+        n_lit, dark = n_lit + int(front.sum()), dark + int((loses & front).sum())
+        n_dark, lit = n_dark + int(behind.sum()), lit + int((~loses & behind).sum())
+    if n_lit < PROBE_MIN_PX:
+        return False
+    lights_behind = lit / n_dark if n_dark >= PROBE_MIN_PX else 0.0
+    return dark >= DEEPER * n_lit and lights_behind <= DEEPER_LIGHTS
 
 
 def reach_note(ev: Evidence) -> str:
@@ -207,12 +259,15 @@ def own_light(ev: Evidence, pose: Pose) -> OwnLight:
         amb_rgb = ev.student.at("ambient", pose)[..., :3]
         unlit_rgb = ev.student.at("unlit", pose)[..., :3]
         amb, unlit = metrics.luminance(amb_rgb), metrics.luminance(unlit_rgb)
-        # the student's ambient term: the darker of their kDiffuse = 0 render and their render
-        # with no direct light (a constant in place of kDiffuse keeps the light in the first,
-        # a light of its own that ignores lightPos in the second; where the student's light
-        # does not reach, both are their colour); when neither takes their light away at any
-        # point, the reference's share of their light
-        pick_unlit = unlit < amb
+        # the student's ambient term: their kDiffuse = 0 render, or where that still holds
+        # their light (a constant in place of kDiffuse), the darker render with no direct light
+        # (a light of its own that ignores lightPos keeps its light there instead; where the
+        # student's light does not reach, both are their colour); when neither takes their
+        # light away at any point, the reference's share of their light. The unlit render is
+        # not taken where kDiffuse = 0 did take the light away: an ambient term the student
+        # scales by the spot factor or by distance is dark there and still their ambient.
+        keeps_light = (own - amb) <= 0.5 * own * f["direct_share"] + 1e-4
+        pick_unlit = (unlit < amb) & keeps_light
         ambient = np.minimum(amb, unlit)
         ambient_rgb = np.where(pick_unlit[..., None], unlit_rgb, amb_rgb)
         cone = f["cone"]

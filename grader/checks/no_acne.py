@@ -39,7 +39,15 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         f"{value:.1%} of the lit surface points are darkened at worst ({worst})",
         {"per_pose": {k: round(v, 4) for k, v in shares.items()}},
         # no shadow at all is no acne only vacuously: then shadows_present's failure counts;
-        # shadows in the wrong place darken lit points too: that is shadow_placement's finding
-        needs=("shadows_present",) if shadows == 0 else ("shadow_placement",),
+        # shadows in the wrong place darken lit points too: that is shadow_placement's finding,
+        # unless the student's shadows hold the reference's (then lit surfaces shadow
+        # themselves: acne, whatever else is wrong)
+        needs=(
+            ("shadows_present",)
+            if shadows == 0
+            else ()
+            if _sm.compares_deeper(ev)
+            else ("shadow_placement",)
+        ),
         vacuous=shadows == 0,
     )

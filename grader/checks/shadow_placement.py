@@ -32,6 +32,11 @@ HINT_HLSL = (
 CONTACT_BELOW = -0.06
 #: A failure is the bias's when most of the shadow the student misses lies there.
 CONTACT_SHARE = 0.6
+SELF_HINT = (
+    "Lit surfaces shadow themselves: the depth you compare is larger than the one the map "
+    "stores. Compare in the map's units, with the lab's bias: lit when stored >= "
+    "viewPosLight.z / xMaxDepth - 0.01 (not the distance to the light, not the clip-space z)."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
@@ -67,7 +72,13 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         f"mean {sum(scores.values()) / len(scores):.2f}{_sm.reach_note(ev)}"
     )
     hint = None
-    if value < params["pass"] and contact[worst] >= CONTACT_SHARE:
+    if value < params["pass"] and _sm.compares_deeper(ev):
+        msg += (
+            "; the shadows hold the reference's and darken lit surfaces besides: the surfaces "
+            "shadow themselves"
+        )
+        hint = SELF_HINT
+    elif value < params["pass"] and contact[worst] >= CONTACT_SHARE:
         msg += (
             f"; {contact[worst]:.0%} of the shadow missing there lies just behind its occluder: "
             "the shadow is lifted off where the letters stand on the floor"

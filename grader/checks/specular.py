@@ -139,6 +139,13 @@ STAYS_PUT = 0.5
 MIN_CELLS = 200
 #: Surface cells (world units) in which two views' specular values are compared.
 CELL = 0.05
+#: Exponent scales tried for a highlight of the right formula but another sharpness: the
+#: student's lobe as the reference's lobe to this power (pow(x, k * shininess) = pow(x,
+#: shininess)^k). A scale is named when it explains the highlight (its error below
+#: SHARPNESS_FITS of the highlight) and far better than the scale 1 (SHARPNESS_BETTER of it).
+SCALES = (0.25, 1 / 3, 0.5, 2 / 3, 1.0, 1.5, 2.0, 3.0, 4.0)
+SHARPNESS_FITS = 0.15
+SHARPNESS_BETTER = 0.5
 
 
 def _cells(ev: Evidence, renders: Any, pose: Pose) -> tuple[np.ndarray, np.ndarray]:
@@ -188,6 +195,42 @@ def _stays_put(ev: Evidence) -> bool:
     return theirs > 0 and mine < STAYS_PUT * theirs
 
 
+def exponent_scale(ev: Evidence) -> tuple[float, str] | None:
+    """The scale of the exponent that makes one reference model's lobe the student's highlight
+    (``pow(.., 4 * shininess)``: 4), with that model; None when no scale but 1 explains it.
+    Fitted on the specular-only render at the default shininess, on the points the reference
+    lights, with the ambient and diffuse light a constant of the student's may leave in."""
+    ks = float(ev.uniform("specular", "kSpecular"))
+    light = float(np.asarray(ev.uniform("specular", "lightColor"), np.float32) @ metrics.LUMA)
+    fits = []  # (error at the best scale, that scale, the model, error at the scale 1)
+    for name in ev.refs:
+        ys, terms = [], []
+        for pose in ev.canonical:
+            sp = _split(ev, name, "specular", pose)
+            if not len(sp["lit"]):
+                continue
+            b = _nm.bases(ev, name, "specular", pose)
+            img = metrics.finite(ev.student.at("specular", pose))[..., :3][ev.covered(pose)]
+            ys.append(img[sp["lit"]] @ metrics.LUMA)
+            terms.append(np.stack([b[k][sp["lit"]] @ metrics.LUMA for k in "ADS"], axis=1))
+        if not ys:
+            return None
+        y, t = np.concatenate(ys).astype(np.float64), np.concatenate(terms).astype(np.float64)
+        lobe = np.clip(t[:, 2] / max(ks * light, 1e-6), 0.0, 1.0)
+        size = max(float(np.abs(t[:, 2]).mean()), 1e-6)
+        errors = {}
+        for k in SCALES:
+            x = np.stack([t[:, 0], t[:, 1], lobe**k], axis=1)
+            coef, *_ = np.linalg.lstsq(x, y, rcond=None)
+            errors[k] = float(np.abs(x @ coef - y).mean()) / size
+        k = min(errors, key=errors.__getitem__)
+        fits.append((errors[k], k, name, errors[1.0]))
+    error, k, model, at_one = min(fits)
+    if k == 1.0 or error > SHARPNESS_FITS or error >= SHARPNESS_BETTER * at_one:
+        return None
+    return k, model
+
+
 def _strength(r: dict[str, float], variant: str) -> float:
     return max(
         *(abs(r[f"{variant}_weight_{c}"] - 1.0) for c in "rgb"),
@@ -225,7 +268,8 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     # the highlight's shape follows the normal: when that is wrong, the failure is normal_map's
     # (a normal that is not decoded can also leave no highlight at all)
     needs: tuple[str, ...] = ("normal_map",)
-    if value > params["pass"] and found and _stays_put(ev):
+    scaled = exponent_scale(ev) if value > params["pass"] and found else None
+    if scaled is None and value > params["pass"] and found and _stays_put(ev):
         # a highlight fixed on the surface whatever the camera: the view vector is constant,
         # which also gives it another shape; the cause is specular_view_dependent's to name
         needs = ("normal_map", "specular_view_dependent")
@@ -233,6 +277,23 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         msg = f"specular term matches {reference_phrase(best)} (error {value:.3f})"
     elif not found:
         msg = "no specular highlight found (its fitted strength is below 10 % of the reference's)"
+    elif scaled is not None:
+        # the exponent's scale is measured on the student's render alone: the lobe's shape
+        # explains the error whatever the camera (a broad lobe also changes little between
+        # views, which is not a view vector fixed on the surface)
+        k, model = scaled
+        sharp = f"{k:.3g} times as sharp" if k > 1 else f"{1 / k:.3g} times as broad"
+        msg = (
+            f"the highlight has the shape of {reference_phrase(model)}'s term with another "
+            f"exponent: it is {sharp} as pow(.., shininess) makes it, as pow(.., {k:.3g} * "
+            "shininess) would be"
+        )
+        hint = (
+            "Use the uniform shininess itself as the exponent, not a multiple of it: "
+            "pow(max(dot(n, h), 0.0), shininess) (Blinn-Phong) or "
+            "pow(max(dot(reflect(-l, n), v), 0.0), shininess) (Phong); both are accepted as "
+            "they are."
+        )
     elif unlit > params["pass"] and unlit >= max(r["specular"], r["specular2"]):
         msg = (
             f"a highlight appears where the surface faces away from the light (relative error "

@@ -1,5 +1,6 @@
 """spotlight: the template's cone lighting is kept: lit points as the reference's, no light outside
-the cone, also with other kAmbient, kDiffuse and lightColor (no constants in their place).
+the cone, the ambient term alone on surfaces facing away from the light, also with other
+kAmbient, kDiffuse and lightColor (no constants in their place).
 
 Measured on the student's unshadowed light (see _sm.unshadowed), and with the other uniforms
 only where neither the student nor the reference shadows, so that a shadow-lookup mistake
@@ -31,18 +32,34 @@ MIN_PX = 20
 NO_CONE = 0.5
 FACING = 0.3  # n.l of the points that say how strong the light is there
 INSIDE = 0.99  # the lab's spot factor of the points inside the inner cone
+AWAY_HINT = (
+    "Clamp the diffuse term: kDiffuse * max(dot(n, l), 0.0) * spot * albedo * lightColor. "
+    "Where a surface faces away from the light, dot(n, l) is negative and must add nothing."
+)
+AMBIENT_HINT = (
+    "The spot factor multiplies only the diffuse term; the ambient term kAmbient * albedo "
+    "lights every point, inside the cone or not."
+)
 
 
 def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     ref = next(iter(ev.refs.values()))
     err = {"lit": [0.0, 0.0], "scaled": [0.0, 0.0]}  # [lit points, outside the cone]
+    away = darker = outside_darker = 0.0  # facing away; the signed errors, for the message
     scale = 0.0
     for pose in ev.canonical:
         m = _sm.masks(ev, pose)
         # nothing shadowed: a wrong shadow lookup is the shadow checks' business, not the cone's
-        diff = metrics.abs_diff(_sm.unshadowed(ev, pose), ref.at("lit", pose))
+        own, theirs = _sm.unshadowed(ev, pose), ref.at("lit", pose)
+        diff = metrics.abs_diff(own, theirs)
         err["lit"][0] += metrics.masked_mean(diff, m.cone)
         err["lit"][1] += metrics.masked_mean(diff, m.outside)
+        outside_darker += metrics.masked_mean(_darker(theirs, own), m.outside)
+        # facing away from the light, under an empty shadow map (the unshadowed light is the
+        # brighter of two renders, and would hide a term that goes negative there)
+        empty = ev.student.at("lit", pose)
+        away += metrics.masked_mean(metrics.abs_diff(empty, theirs), m.away)
+        darker += metrics.masked_mean(_darker(theirs, empty), m.away)
         # other kAmbient, kDiffuse and a tinted light: where neither shader shadows (nor
         # could for any accepted bias: the reference's 0.01 shadows part of that band)
         open_cone = m.ref_lit & ~m.student_shadow
@@ -53,11 +70,13 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         scale += metrics.masked_mean(m.direct, m.cone, empty=1.0)
     outside_share = _light_outside(ev)
     lit, out = metrics.ratio(err["lit"][0], scale), metrics.ratio(err["lit"][1], scale)
-    scaled = metrics.ratio(max(err["scaled"]), scale)
-    value = max(lit, out, scaled)
+    scaled_in = metrics.ratio(err["scaled"][0], scale)
+    scaled = max(scaled_in, metrics.ratio(err["scaled"][1], scale))
+    back = metrics.ratio(away, scale)
+    value = max(lit, out, scaled, back)
     msg = (
-        f"relative error on lit points {lit:.3f}, outside the cone {out:.3f}, with other "
-        f"kAmbient/kDiffuse/lightColor {scaled:.3f}"
+        f"relative error on lit points {lit:.3f}, outside the cone {out:.3f}, facing away from "
+        f"the light {back:.3f}, with other kAmbient/kDiffuse/lightColor {scaled:.3f}"
     )
     found: tuple[str, ...] = ()
     hint = None
@@ -69,7 +88,19 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             "(for each point's n.l and colour): the cone is gone"
         )
         found = ("spotlight-dropped",)
-    elif out >= max(lit, scaled):
+    elif back >= max(lit, out, scaled_in) and darker >= 0.5 * away:
+        msg += (
+            ": surfaces that face away from the light are darker than the ambient term alone "
+            "(the diffuse term goes negative there)"
+        )
+        hint = AWAY_HINT
+    elif back >= max(lit, out, scaled_in):
+        msg += ": surfaces that face away from the light get light"
+    elif out >= max(lit, scaled_in) and outside_darker >= 0.5 * err["lit"][1]:
+        # the scaled renders' error outside the cone is this one again, under a larger kAmbient
+        msg += ": points outside the cone are darker than the ambient term alone"
+        hint = AMBIENT_HINT
+    elif out >= max(lit, scaled_in):
         msg += ": points outside the cone get light"
     elif scaled > max(lit, out):
         msg += ": the light does not follow kAmbient, kDiffuse and lightColor (constants?)"
@@ -82,12 +113,20 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         {
             "lit": round(lit, 4),
             "outside": round(out, 4),
+            "away": round(back, 4),
             "scaled": round(scaled, 4),
             "light_outside": round(outside_share, 4),
         },
         hint=hint,
         findings=found,
     )
+
+
+def _darker(ref: np.ndarray, student: np.ndarray) -> np.ndarray:
+    """Per pixel, how much darker the student's colour is than the reference's (0 where it is
+    not), in abs_diff's units: the part of the error that is missing light."""
+    d = np.asarray(metrics.finite(ref), np.float32)[..., :3] - metrics.finite(student)[..., :3]
+    return np.asarray(np.clip(d, 0.0, None).mean(axis=-1), np.float32)
 
 
 def _light_outside(ev: Evidence) -> float:

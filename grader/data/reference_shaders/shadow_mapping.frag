@@ -22,7 +22,7 @@ out vec4 fragColor;
 void main() {
     vec3 albedo = texture(diffuseMap, uv).rgb;
     vec3 n = normalize(worldNormal);
-    vec3 l = normalize(lightPos - worldPos);
+    vec3 l = normalize(lightPos - worldPos);  // analysis depth: vec3 l = normalize(lightPos - worldPos); fragColor = vec4(vec3(viewPosLight.z / xMaxDepth), 1.0); return;
     float spot = smoothstep(spotCosOuter, spotCosInner, dot(normalize(worldPos - lightPos), lightDir));
     vec3 ambient = kAmbient * albedo;
 

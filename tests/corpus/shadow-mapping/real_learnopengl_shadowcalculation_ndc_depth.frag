@@ -1,5 +1,4 @@
 // expect: fail
-// known: no_acne is reported not measured because shadow_placement failed (the misplaced shadows darken lit points), where this header expects it to fail on its own
 // fails-exactly: shadow_placement, no_acne, image_match
 // diagnosis: depth-units-mismatch
 // source: LearnOpenGL, src/5.advanced_lighting/3.1.2.shadow_mapping_base/3.1.2.shadow_mapping.fs (github.com/JoeyDeVries/LearnOpenGL) — its ShadowCalculation() pasted into student_templates/shadow_mapping.frag as written (fs_in.FragPosLightSpace->lightClipPos), and its "(1.0 - shadow) * diffuse" applied to the template's diffuse term; kept: currentDepth = projCoords.z (the tutorial's depth-buffer depth), no bias

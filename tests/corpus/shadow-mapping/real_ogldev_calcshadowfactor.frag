@@ -1,5 +1,5 @@
 // expect: fail
-// known: shadow_placement fails (IoU 0.68): with this bias the half-dark shadow also covers lit points near the light
+// known: shadow_placement fails (IoU 0.46 at contact_high) and no_acne too (16 % of the lit points at light-close): its +0.005 compares a depth larger than the map's, so where the depth pass leaves less margin than that (close to the light, where the letters stand on the floor) the half-dark shadow covers lit points, which shadow themselves
 // fails-exactly: shadow_ambient_only
 // diagnosis: shadow-half-diffuse
 // source: OGLdev tutorial 26, tutorial26/lighting.fs (github.com/emeiri/ogldev; the same CalcShadowFactor as tutorial 24 "Shadow Mapping part 2") — CalcShadowFactor() pasted into student_templates/shadow_mapping.frag, renamed only: LightSpacePos->lightClipPos, gShadowMap->shadowMap; ProjCoords.z (its depth) -> viewPosLight.z / xMaxDepth; its "AmbientColor + ShadowFactor * (DiffuseColor + SpecularColor)" applied to the template's terms (no specular here); kept: Depth <= z + 0.005 returns 0.5, else 1.0

@@ -47,6 +47,10 @@ variants:
   # outside its cone); what is left is the student's own ambient term
   unlit: {lightPos: [0.0, -1000.0, 0.0], lightDir: [0.0, -1.0, 0.0], shadow_map: empty}
   scaled: {kAmbient: 0.35, kDiffuse: 0.6, lightColor: [1.0, 0.8, 0.55]}
+  # a flat shadow map at a depth inside the room's: every lookup, right or wrong, reads the
+  # same value, so what the student's test shadows here is their depth's doing alone (a depth
+  # compared larger than the map's shadows the surfaces in front of it: _sm.compares_deeper)
+  probe: {shadow_map: probe}
   # the student's own ambient term under the tinted light of "scaled": shadowed points must
   # equal it there too (under a white light kAmbient * albedo * lightColor looks right)
   scaled_ambient: {kAmbient: 0.35, kDiffuse: 0.0, lightColor: [1.0, 0.8, 0.55], shadow_map: empty}

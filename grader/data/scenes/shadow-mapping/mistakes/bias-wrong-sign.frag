@@ -1,7 +1,7 @@
 // mistake: bias-wrong-sign
 // title: The bias has the wrong sign: lit surfaces shadow themselves (shadow acne everywhere)
 // hint: Subtract the bias from the point's own depth: the point is lit when "stored >= viewPosLight.z / xMaxDepth - 0.01"; adding it makes every surface deeper than its own stored depth.
-// checks: shadow_placement, image_match
+// checks: shadow_placement, no_acne, image_match
 #version 330 core
 
 in vec3 worldPos;

@@ -2,7 +2,7 @@
 // title: The two depths compared are not in the same units, so everything in the light cone is in shadow
 // hint: The shadow map's x holds distance / xMaxDepth in [0, 1]: compare "texture(shadowMap, shadowUV).x" with "viewPosLight.z / xMaxDepth - 0.01" (not viewPosLight.z alone, not lightClipPos.z, and read the .x channel, the only one the map has).
 // hint_hlsl: The shadow map's x holds distance / xMaxDepth in [0, 1]: compare "tex2D(shadowMap, shadowUV).x" with "viewPosLight.z / xMaxDepth - 0.01" (not viewPosLight.z alone, not lightClipPos.z, and read the .x channel, the only one the map has).
-// checks: shadow_placement, image_match
+// checks: shadow_placement, no_acne, image_match
 #version 330 core
 
 in vec3 worldPos;

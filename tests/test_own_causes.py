@@ -1,0 +1,194 @@
+"""Each check names the cause it measures, not a neighbour's (session 10's red-team classes):
+
+- shadow mapping: a depth compared larger than the map's (the point-light idiom's distance,
+  clip z, a bias the wrong way) is told from a wrong lookup by the render under a flat map,
+  where every lookup reads the same value; then lit surfaces shadow themselves, and no_acne
+  says so on its own instead of deferring to shadow_placement's lookup hint;
+- spotlight looks at the surfaces inside the cone that face away from the light (an unclamped
+  n.l there made no check fail), and says which way the light outside the cone is wrong;
+- the student's ambient is their kDiffuse = 0 render where that takes their light away (a spot
+  factor on the ambient term is not "no ambient");
+- normal mapping: a Blinn or Phong highlight with a multiple of shininess as its exponent is
+  named as that, not as "differs from both models".
+
+Every expectation was written from the edit before the grader ran.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+from edits import edited
+
+from grader.checks import Evidence, shadow_placement, specular, spotlight
+from grader.engine import Grader
+from grader.report.model import Report
+from grader.settings import Settings
+
+REFS = Path(__file__).resolve().parent.parent / "grader/data/reference_shaders"
+SM, NM, PH = (
+    REFS / "shadow_mapping.frag",
+    REFS / "normal_mapping_blinn.frag",
+    REFS / "normal_mapping_phong.frag",
+)
+DEPTH = r"(?<=bool lit = stored >= )viewPosLight\.z / xMaxDepth - 0\.01"
+LOOKUP = r"vec2 st = lightClipPos\.xy / lightClipPos\.w \* 0\.5 \+ 0\.5;"
+
+
+@pytest.fixture(scope="module")
+def graders() -> Iterator[dict[str, Grader]]:
+    made = {ex: Grader(Settings(exercise=ex)) for ex in ("normal-mapping", "shadow-mapping")}
+    yield made
+    for g in made.values():
+        g.close()
+
+
+def _grade(graders: dict[str, Grader], exercise: str, source: bytes) -> Report:
+    return graders[exercise].grade(source=source, submission="case.frag").report
+
+
+def _states(report: Report) -> dict[str, str]:
+    return {c.id: c.state for c in report.checks}
+
+
+#: (edit of the reference, no_acne's state, whether shadow_placement blames the depth)
+DEPTHS = {
+    # a depth compared larger than the map's: self-shadowing, whatever the lookup
+    "radial distance": (
+        (DEPTH, "length(worldPos - lightPos) / xMaxDepth - 0.01"),
+        "failed",
+        True,
+    ),
+    "bias the wrong way": ((DEPTH, "viewPosLight.z / xMaxDepth + 0.01"), "failed", True),
+    "clip-space z": ((DEPTH, "lightClipPos.z / lightClipPos.w - 0.01"), "failed", True),
+    # a wrong lookup with the right depth: the shadows move; acne is not the cause
+    "v flipped": (
+        (LOOKUP, "vec2 st = lightClipPos.xy / lightClipPos.w * vec2(0.5, -0.5) + 0.5;"),
+        "not_measured",
+        False,
+    ),
+    "no perspective divide": (
+        (LOOKUP, "vec2 st = lightClipPos.xy * 0.5 + 0.5;"),
+        "not_measured",
+        False,
+    ),
+}
+
+
+@pytest.mark.parametrize("name", DEPTHS)
+def test_a_depth_compared_too_deep_is_told_from_a_wrong_lookup(
+    graders: dict[str, Grader], name: str
+) -> None:
+    edit, acne, blames_depth = DEPTHS[name]
+    report = _grade(graders, "shadow-mapping", edited(SM, edit))
+    states = _states(report)
+    placement = next(c for c in report.checks if c.id == "shadow_placement")
+    assert states["shadow_placement"] == "failed", f"{name}: {placement.message}"
+    assert states["no_acne"] == acne, (
+        f"{name}: no_acne is {states['no_acne']}, expected {acne}; "
+        f"{next(c.message for c in report.checks if c.id == 'no_acne')}"
+    )
+    assert (placement.hint == shadow_placement.SELF_HINT) is blames_depth, (
+        f"{name}: shadow_placement's hint {placement.hint!r}"
+    )
+
+
+@pytest.mark.parametrize("bias", ["0.0", "0.005", "0.02"])
+def test_accepted_biases_are_not_a_deeper_depth(graders: dict[str, Grader], bias: str) -> None:
+    report = _grade(
+        graders, "shadow-mapping", edited(SM, (DEPTH, f"viewPosLight.z / xMaxDepth - {bias}"))
+    )
+    assert report.passed, [(c.id, c.message) for c in report.checks if not c.passed]
+
+
+DIFFUSE = r"max\(dot\(n, l\), 0\.0\)"
+
+
+def test_an_unclamped_diffuse_term_fails_spotlight_where_surfaces_face_away(
+    graders: dict[str, Grader],
+) -> None:
+    report = _grade(graders, "shadow-mapping", edited(SM, (DIFFUSE, "dot(n, l)")))
+    failed = {c.id for c in report.checks if not c.passed}
+    spot = next(c for c in report.checks if c.id == "spotlight")
+    assert failed == {"spotlight"}, f"failed {sorted(failed)}; spotlight: {spot.message}"
+    assert spot.hint == spotlight.AWAY_HINT, spot.message
+    assert spot.metrics["away"] > 0.05, f"away error {spot.metrics['away']}"
+
+
+def test_a_spot_factor_on_the_ambient_term_is_named_and_the_shadows_still_hold_it(
+    graders: dict[str, Grader],
+) -> None:
+    source = edited(
+        SM, (r"vec3 ambient = kAmbient \* albedo;", "vec3 ambient = kAmbient * albedo * spot;")
+    )
+    report = _grade(graders, "shadow-mapping", source)
+    states = _states(report)
+    spot = next(c for c in report.checks if c.id == "spotlight")
+    assert states["spotlight"] == "failed", spot.message
+    assert states["shadow_ambient_only"] == "passed", next(
+        c.message for c in report.checks if c.id == "shadow_ambient_only"
+    )
+    assert spot.hint == spotlight.AMBIENT_HINT, spot.message
+    assert "darker than the ambient term alone" in spot.message, spot.message
+
+
+SHININESS = r"\), shininess\)"
+
+
+@pytest.mark.parametrize(
+    ("file", "factor", "words"),
+    [
+        (NM, "4.0", "4 times as sharp"),
+        (NM, "0.5", "2 times as broad"),
+        (PH, "3.0", "3 times as sharp"),
+    ],
+)
+def test_an_exponent_scaled_from_shininess_is_named(
+    graders: dict[str, Grader], file: Path, factor: str, words: str
+) -> None:
+    report = _grade(
+        graders, "normal-mapping", edited(file, (SHININESS, f"), {factor} * shininess)"))
+    )
+    spec = next(c for c in report.checks if c.id == "specular")
+    assert spec.state == "failed", spec.message
+    assert words in spec.message, spec.message
+    assert spec.hint is not None and "not a multiple of it" in spec.hint, spec.hint
+
+
+@pytest.mark.parametrize("name", ["blinn", "phong"])
+def test_a_right_highlight_has_no_exponent_scale(graders: dict[str, Grader], name: str) -> None:
+    g = graders["normal-mapping"]
+    fixed = g.fixed()
+    ev = Evidence(
+        g.exercise,
+        g.scene,
+        g.canonical,
+        g.scene.select("stress"),
+        fixed.refs[name],  # the reference itself as the student
+        fixed.refs,
+        fixed.template,
+        fixed.gbuffer,
+        fixed=fixed.derived,
+        readings=fixed.readings,
+        analyses=fixed.analyses,
+    )
+    assert specular.exponent_scale(ev) is None
+
+
+def test_a_not_measured_check_gives_the_fix_of_the_mistake_named_for_its_cause(
+    graders: dict[str, Grader],
+) -> None:
+    # the view vector in tangent space beside world-space n and l: specular fails, and
+    # specular_view_dependent, not measured because of it, points at the named mistake's fix
+    source = edited(
+        NM,
+        (r"in vec2 uv;", "in vec2 uv;\nin vec3 viewDirTS;"),
+        (r"vec3 v = normalize\(eyePos - worldPos\);", "vec3 v = normalize(viewDirTS);"),
+    )
+    report = _grade(graders, "normal-mapping", source)
+    assert [d.id for d in report.diagnoses][:1] == ["view-vector-other-space"], report.diagnoses
+    svd = next(c for c in report.checks if c.id == "specular_view_dependent")
+    assert svd.state == "not_measured" and svd.cause == "specular", svd.message
+    assert svd.hint == f"First fix specular: {report.diagnoses[0].hint}", svd.hint

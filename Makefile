@@ -50,7 +50,7 @@ test: setup
 	$(BIN)/ruff check grader tests scripts benchmarks
 	$(BIN)/ruff format --check grader tests scripts benchmarks
 	$(BIN)/mypy
-	$(BIN)/pytest -q -n auto  # one test process per core (pytest-xdist): 5.7 min instead of 9 here
+	$(BIN)/pytest -q -n auto --dist loadgroup  # one test process per core (pytest-xdist): 5.7 min instead of 9 here; groups (the wheel build) stay in one
 
 bench: setup
 	$(BIN)/python benchmarks/bench_render.py

@@ -14,7 +14,17 @@ from grader import checks
 from grader.errors import ConfigError
 from grader.mistakes import read_header
 
-FIELDS = ("expect", "fails", "fails-exactly", "diagnosis", "status", "source", "note", "known")
+FIELDS = (
+    "expect",
+    "fails",
+    "fails-exactly",
+    "either",
+    "diagnosis",
+    "status",
+    "source",
+    "note",
+    "known",
+)
 
 
 @dataclass(frozen=True)
@@ -30,6 +40,9 @@ class Case:
     #: known mistakes the report must name (() = it must name none); None: not stated
     diagnosis: tuple[str, ...] | None = None
     source: str = ""  # where the code's style comes from (real_* cases)
+    #: with ``fails-exactly``: checks that may fail on their own or pass (image_match, the
+    #: whole picture's summary, of a mistake that changes little of it)
+    either: tuple[str, ...] = ()
     #: An open disagreement between this expectation and the grader, with why: the test
     #: expects the disagreement (and fails once it is gone, so the entry is removed).
     known: str = ""
@@ -49,7 +62,10 @@ def load_case(file: Path, exercise: str) -> Case:
     fails = tuple(
         c.strip() for c in h.get("fails-exactly", h.get("fails", "")).split(",") if c.strip()
     )
-    bad = [c for c in fails if c not in checks.ids(exercise)]
+    either = tuple(c.strip() for c in h.get("either", "").split(",") if c.strip())
+    if either and not exact:
+        raise ConfigError(f"{file}: header: 'either' goes with 'fails-exactly'")
+    bad = [c for c in (*fails, *either) if c not in checks.ids(exercise)]
     if bad:
         raise ConfigError(f"{file}: header: fails: unknown check {bad[0]!r}")
     status = h.get("status", "graded")
@@ -67,6 +83,7 @@ def load_case(file: Path, exercise: str) -> Case:
         status,
         h.get("note", ""),
         exact=exact,
+        either=either,
         diagnosis=diagnosis,
         source=h.get("source", ""),
         known=h.get("known", ""),

@@ -319,12 +319,15 @@ class Diagnoser:
         tone: ToneCurve | None = None,
         passed: frozenset[str] = frozenset(),
         found: frozenset[str] = frozenset(),
+        refuted: frozenset[str] = frozenset(),
     ) -> list[Diagnosis]:
         """``passed``: the checks the student passed. A known mistake fails every check its
         header lists, so one whose check passed cannot be the student's ("the lighting still
         uses the vertex normal" beside a passed normal_map), however near its picture.
         ``found``: the mistakes a check measured directly; each may be one of a pair (its
-        picture is part of the student's), never the one named to explain ``failed``."""
+        picture is part of the student's), never the one named to explain ``failed``.
+        ``refuted``: the mistakes whose premise a check measured false (no highlight, beside
+        a highlight the specular check found): never named."""
         mine = self.student(prepared, tone)
         dist = self.distances(mine)
         code = strip_comments(prepared.glsl)
@@ -334,6 +337,7 @@ class Diagnoser:
             if (not m.language or m.language == language)
             and not set(m.checks) & passed
             and m.fits(code)  # one whose premise the code lacks cannot be the student's
+            and m.id not in refuted
         ]
         named = self._select(dist, failed, language, usable, code, found)
         if not named and "image_match" in failed:
@@ -363,10 +367,14 @@ class Diagnoser:
         measured: frozenset[str] = frozenset(),
     ) -> list[Diagnosis]:
         d_ref = min(d for n, d in dist.items() if n.startswith("reference:"))
+        # a mistake explains a check of its own that failed, not only the whole picture's
+        # summary (its feature checks not measured: a cone that is 0 everywhere also looks
+        # like a scene all in shadow)
+        own = failed - {"image_match"}
         found: list[tuple[float, Mistake]] = []
         for m in usable:
             d = dist[m.id]
-            if d < NEARER_THAN_REFERENCE * d_ref and failed & set(m.checks):
+            if d < NEARER_THAN_REFERENCE * d_ref and own & set(m.checks):
                 found.append((d, m))
         found.sort(key=lambda x: x[0])
         two = self._pair(dist, d_ref, failed, language, usable, measured)

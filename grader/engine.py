@@ -288,8 +288,15 @@ class Grader:
             own = {c.id for c in results if c.state == "failed" and not c.findings}
             passed = frozenset(c.id for c in results if c.passed)
             found = frozenset(f for c in results for f in c.findings)
+            refuted = frozenset(r for c in results for r in c.refutes)
             diagnoses = self.diagnoser().diagnose(
-                prepared, own, sub.language, tone=ev.tone, passed=passed, found=found
+                prepared,
+                own,
+                sub.language,
+                tone=ev.tone,
+                passed=passed,
+                found=found,
+                refuted=refuted,
             )
             diagnoses = self._with_findings(diagnoses, results, sub.language)
             timings["diagnosis"] = time.perf_counter() - t

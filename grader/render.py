@@ -427,8 +427,9 @@ class Renderer:
 
     def _flat_map(self, kind: str) -> Any:
         if kind not in self._flat_maps:
-            data = np.full(1, FLAT_MAPS[kind], "f4").tobytes()
-            tex = self.res.add(self.ctx.texture((1, 1), 1, data, dtype="f4"))
+            # every channel: a test that reads .y or .a of the map sees the value too
+            data = np.full(4, FLAT_MAPS[kind], "f4").tobytes()
+            tex = self.res.add(self.ctx.texture((1, 1), 4, data, dtype="f4"))
             tex.filter = (self.ctx.NEAREST, self.ctx.NEAREST)
             self._flat_maps[kind] = tex
         return self._flat_maps[kind]
@@ -446,9 +447,9 @@ class Renderer:
     ) -> np.ndarray:
         """One float image (H, W, 4), top row first, of ``prog`` at ``pose``.
 
-        ``shadow_map``: "scene" binds the pose's depth map; "empty", "occluded" and "probe" a
-        flat map (scene.FLAT_MAPS): a correct test shadows nothing / everything / what lies
-        behind the probe's depth.
+        ``shadow_map``: "scene" binds the pose's depth map; "empty", "occluded", "far" and
+        "probe" a flat map (scene.FLAT_MAPS): a correct test shadows nothing / everything /
+        nothing / what lies behind the probe's depth.
         ``samplers`` maps texture names to an HLSL submission's sampler states (filter, address).
         ``texture_filter="nearest"`` reads the image textures unfiltered, as texelFetch does.
         """

@@ -20,11 +20,13 @@ PASSES = ("shadow_depth", "main")
 MESH_KINDS = ("cube", "box", "logo")
 
 
-#: What a variant's flat shadow map stores (``shadow_map:``): "empty" the far end (xMaxDepth:
-#: nothing is occluded), "occluded" the light's own position (everything is), "probe" a depth in
+#: What a variant's flat shadow map stores in every channel (``shadow_map:``): "empty" the far
+#: end (xMaxDepth: nothing is occluded), "occluded" the light's own position (everything is),
+#: "far" beyond any depth in any units (a test comparing scene units or clip z lights every
+#: point under it, where "empty" shadows them all), "probe" a depth in
 #: the middle of the room's (0.17-0.38 of xMaxDepth in the cone): under it every lookup reads
 #: the same value, so what a test shadows there depends on the depth it compares alone.
-FLAT_MAPS = {"empty": 1.0, "occluded": 0.0, "probe": 0.27}
+FLAT_MAPS = {"empty": 1.0, "occluded": 0.0, "probe": 0.27, "far": 1e6}
 
 
 @dataclass(frozen=True)

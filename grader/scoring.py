@@ -66,6 +66,7 @@ def run_checks(ev: Evidence, rubric: Rubric, *, language: str = "glsl") -> tuple
                 required=rule.required,
                 metrics=m.metrics,
                 findings=() if passed else m.findings,
+                refutes=m.refutes,
             )
         )
     blockers = tuple(cid for cid, m in measures.items() if m.blocks_others)

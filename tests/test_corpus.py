@@ -87,7 +87,7 @@ def _verdict(graders: Any, case: Case) -> None:
     assert not missing, f"these checks should fail but passed: {sorted(missing)}; {summary}"
     if case.exact:  # the checks that fail on their own; any other failure must name one as cause
         own = {c["id"] for c in report["checks"] if c.get("state") == "failed"}
-        assert own == set(case.fails), (
+        assert own - set(case.either) == set(case.fails), (
             f"failed on their own {sorted(own)}, expected exactly {sorted(case.fails)}; {summary}"
         )
         stray = {

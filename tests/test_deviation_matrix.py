@@ -349,6 +349,38 @@ CLASSES = [
         ),
         frozenset({"shadow_placement", "no_acne"}),
     ),
+    # LearnOpenGL's point light: 1 / (1 + 0.09 d + 0.032 d^2) on every term; base_lighting's
+    # (the light falls off), and the highlight's strength with it
+    Deviation(
+        "attenuation on every term",
+        "normal-mapping",
+        _edit(
+            NM,
+            r"fragColor = vec4\(ambient \+ diffuse \+ specular, 1\.0\);",
+            "float d = length(lightPos - worldPos);\n"
+            "    fragColor = vec4((ambient + diffuse + specular) / (1.0 + 0.09 * d + 0.032 * d * d), 1.0);",
+        ),
+        frozenset({"base_lighting"}),
+    ),
+    # the half vector left unnormalised: pow() of a base above 1 (Inf at the sharpest stress
+    # pose); the highlight's shape and finiteness, not the view vector
+    Deviation(
+        "half vector not normalised",
+        "normal-mapping",
+        _edit(NM, r"vec3 h = normalize\(l \+ v\);", "vec3 h = l + v;"),
+        frozenset({"finite_output", "specular"}),
+    ),
+    # the spot cosine taken towards the light (the minus lost): no direct light anywhere
+    Deviation(
+        "spot cosine towards the light",
+        "shadow-mapping",
+        _edit(
+            SM,
+            r"dot\(normalize\(worldPos - lightPos\), lightDir\)",
+            "dot(normalize(lightPos - worldPos), lightDir)",
+        ),
+        frozenset({"spotlight"}),
+    ),
     # Blinn-Phong with 4 * shininess (to look like Phong): the highlight's sharpness only
     Deviation(
         "Blinn exponent four times shininess",

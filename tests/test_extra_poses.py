@@ -57,7 +57,7 @@ def test_the_reference_still_passes_with_private_poses(graders: dict[str, Grader
     report = graders["private"].grade(source=REFERENCE.read_bytes(), submission="r.frag").report
     assert report.passed and report.score == 100, [(c.id, c.value) for c in report.checks]
     finite = next(c for c in report.checks if c.id == "finite_output")
-    assert finite.metrics["renders"] == 100, finite.metrics  # 92 published + 8 variants of one
+    assert finite.metrics["renders"] == 114, finite.metrics  # 105 published + 9 variants of one
 
 
 def test_private_poses_are_never_pictured(graders: dict[str, Grader]) -> None:

@@ -17,7 +17,8 @@ from venvs import fresh_venv, run
 
 ROOT = Path(__file__).resolve().parent.parent
 
-pytestmark = pytest.mark.slow
+#: one worker builds the wheel: two builds in one checkout collide in its build/ folder
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("install")]
 
 
 @pytest.fixture(scope="module")

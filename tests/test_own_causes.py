@@ -158,7 +158,7 @@ def test_an_exponent_scaled_from_shininess_is_named(
 
 
 @pytest.mark.parametrize("name", ["blinn", "phong"])
-def test_a_right_highlight_has_no_exponent_scale(graders: dict[str, Grader], name: str) -> None:
+def test_a_right_highlight_has_no_cause_in_its_lobe(graders: dict[str, Grader], name: str) -> None:
     g = graders["normal-mapping"]
     fixed = g.fixed()
     ev = Evidence(
@@ -174,7 +174,7 @@ def test_a_right_highlight_has_no_exponent_scale(graders: dict[str, Grader], nam
         readings=fixed.readings,
         analyses=fixed.analyses,
     )
-    assert specular.exponent_scale(ev) is None
+    assert specular.lobe_cause(ev) is None
 
 
 def test_a_not_measured_check_gives_the_fix_of_the_mistake_named_for_its_cause(

@@ -144,6 +144,9 @@ class Measure:
     #: Known mistakes (ids) the measure established directly, whatever else the shader does
     #: (a uniform whose change leaves the renders as they were): named in the diagnoses.
     findings: tuple[str, ...] = ()
+    #: Known mistakes (ids) whose premise the measure found false (a highlight was found: it
+    #: is not missing): never named, however near their pictures.
+    refutes: tuple[str, ...] = ()
 
 
 def reference_phrase(name: str) -> str:

@@ -5,14 +5,20 @@ shadow-test margin. The reference (bias 0.01) shadows where m < -0.01; a bias an
 0.005..0.02, or none, moves the verdict only for -0.025 <= m <= 0.002, so that band counts for
 no check.
 
-Shadowing is measured against the student's own light: their render with a shadow map that
-holds nothing (variant ``lit``) is what each point would get unshadowed, and their render with
+Shadowing is measured against the student's own light: their brightest render under flat
+shadow maps that shadow nothing for some way of writing the test (``lit``, ``lit_occluded``,
+``lit_far``: unshadowed) is what each point would get unshadowed, and their render with
 kDiffuse = 0 (``ambient``) what it gets in shadow. A gamma curve, a literal light colour or a
 halved light changes both the same way, so it never reads as a shadow or as acne. Where the
 student's ambient render still holds their light (kDiffuse ignored), their render with the light
 where it reaches no point (``unlit``: below the floor, aimed away) is their ambient; where
-neither takes any of their light away (a light of the shader's own that ignores lightPos too),
-the ambient share of the reference stands in for it, pixel by pixel.
+neither takes any of their light away (a light of the shader's own that ignores lightPos too,
+brighter than the reference's ambient), the ambient share of the reference stands in for it,
+pixel by pixel. A shader with no direct light at all has none: the spotlight check fails.
+
+Under the flat ``probe`` map every lookup reads the same value, so what the student's test
+shadows there is the depth it compares alone (compares_deeper): a depth larger than the map's
+makes lit surfaces shadow themselves, which no lookup explains.
 
 Shadows are judged where the student's own light can show them (SHOWS) and as deep as the
 student's own shadows are (shadow_depth): a narrower cone of their own is the spotlight's
@@ -56,6 +62,9 @@ SHOWS = 0.25
 #: this share of the cone's points at least (the rest may be out of their own light's reach).
 TAKES_LIGHT = 0.05
 EDGE_PX = 2  # soft shadow edges (PCF) may reach this far into lit surfaces
+#: The student's renders under the flat maps that light every point for some way of writing
+#: the test: the right way (empty), the wrong way round (occluded), other units (far).
+UNSHADOWED = ("lit", "lit_occluded", "lit_far")
 #: Under the flat "probe" map (scene.FLAT_MAPS) the lab's test lights the points more than
 #: PROBE_LIT in front of it for every accepted bias (and none), and shadows those more than
 #: PROBE_SHADOWED behind it. A test that shadows at least DEEPER of the first and lights at most
@@ -88,36 +97,22 @@ class Masks:
 
 
 def unshadowed(ev: Evidence, pose: Pose) -> np.ndarray:
-    """The student's light with nothing shadowed, whichever way round their depth test is: per
-    pixel the brighter of their renders under an empty and under an occluded shadow map (made
-    once per submission: masks and spotlight both need it).
+    """The student's light with nothing shadowed, whichever way round their depth test is and
+    in whatever units it compares: per pixel the brightest of their renders under an empty, an
+    occluded and a far shadow map (every channel holds the value, so a test that reads another
+    channel than x sees it too). Made once per submission: masks and spotlight both need it.
 
-    A test that shadows every point under both (depths compared in other units, the wrong
-    channel read) shows no light of its own to measure against; then, as for a shader with no
-    test at all, the reference's unshadowed light stands in for it.
+    A shader whose renders hold no direct light under all three has none of its own (a cone or
+    a diffuse term that is 0 everywhere): that is measured as it is, never replaced by the
+    reference's light, which would score the reference against itself.
     """
     key = ("unshadowed", pose.name)
     if key not in ev.cache:
-        ev.cache[key] = _unshadowed(ev, pose)
+        renders = [metrics.finite(ev.student.at(v, pose)) for v in UNSHADOWED]
+        lum = np.stack([metrics.luminance(r) for r in renders])
+        pick = np.argmax(lum, axis=0)
+        ev.cache[key] = np.take_along_axis(np.stack(renders), pick[None, ..., None], axis=0)[0]
     return np.asarray(ev.cache[key])
-
-
-def _unshadowed(ev: Evidence, pose: Pose) -> np.ndarray:
-    a = metrics.finite(ev.student.at("lit", pose))
-    b = metrics.finite(ev.student.at("lit_occluded", pose))
-    pick = metrics.luminance(a) >= metrics.luminance(b)
-    own = np.where(pick[..., None], a, b)
-    f = ev.once(("sm_masks", pose.name), lambda: _reference_masks(ev, pose))
-    cone = f["cone"]
-    if cone.any():
-        lum_own = metrics.luminance(own)
-        amb = metrics.luminance(ev.student.at("ambient", pose))
-        size = max(float(f["direct"][cone].mean()), 1e-3)
-        same_under_both = float(np.abs(lum_own - metrics.luminance(b))[cone].mean()) < 0.02 * size
-        no_direct = float(np.abs(lum_own - amb)[cone].mean()) < 0.02 * size
-        if same_under_both and no_direct:
-            return metrics.finite(next(iter(ev.refs.values())).at("lit", pose))
-    return own
 
 
 def _reference_masks(ev: Evidence, pose: Pose) -> dict[str, np.ndarray]:
@@ -272,7 +267,14 @@ def own_light(ev: Evidence, pose: Pose) -> OwnLight:
         ambient_rgb = np.where(pick_unlit[..., None], unlit_rgb, amb_rgb)
         cone = f["cone"]
         takes = (own - ambient) >= 0.5 * own * f["direct_share"]
-        if cone.any() and float(takes[cone].mean()) < TAKES_LIGHT:
+        # ... but only for a shader with light of its own: one no brighter than the reference's
+        # ambient term has no direct light at all (a cone that is 0 everywhere), not a light
+        # that ignores every uniform
+        ref_ambient = metrics.luminance(next(iter(ev.refs.values())).at("ambient", pose))
+        has_light = cone.any() and float(own[cone].mean()) > float(
+            (ref_ambient + SHOWS * f["direct"])[cone].mean()
+        )
+        if has_light and float(takes[cone].mean()) < TAKES_LIGHT:
             ambient = own * (1.0 - f["direct_share"])
             ambient_rgb = np.full_like(amb_rgb, np.nan)
             usable = np.zeros(cone.shape, bool)

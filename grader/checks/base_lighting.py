@@ -74,7 +74,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     light = np.array(ev.uniform("diffuse", "lightColor"), np.float32)
     sums = dict.fromkeys(
         (
-            *("kd_e", "kd_m", "amb_e", "amb_m", "lin_e", "lin_m", "col_e", "col_n"),
+            *("amb_e", "amb_m", "lin_e", "lin_m", "col_e", "col_n"),
             *("law_e", "law_neg", "law_m"),
         ),
         0.0,
@@ -100,6 +100,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
                 "alb": px(ev.albedo(pose)) * light,
                 "unlit": np.asarray(~_nm.lit_mask(ev, pose)[at]),
                 "away": _away(ev, pose, keep),
+                "dist": _nm.distance(ev, pose)[keep],
             }
 
         f = ev.once(("base_px", pose.name), reference_side)
@@ -113,14 +114,30 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
                 "s_amb": px(ev.student.at("ambient", pose)),
                 "s_dif": px(ev.student.at("diffuse", pose)),
                 "s_sc": px(ev.student.at("scaled", pose)),
-                **{k: f[k] for k in ("r_amb", "r_dif", "alb", "unlit", "away")},
+                **{k: f[k] for k in ("r_amb", "r_dif", "alb", "unlit", "away", "dist")},
             }
         )
-    for p in per_pose:  # how much of their own light above the ambient kDiffuse = 0 took away
+    # kDiffuse = 0 takes light away when it takes either (a) what the student's light has
+    # above the reference's ambient (robust to a wrong normal, which changes the diffuse term
+    # alike in both) or (b) the reference's share of the student's own light (robust to a factor
+    # of theirs on every term, an attenuation, which makes their ambient differ from the
+    # reference's); a constant in place of kDiffuse takes neither
+    own = {"lost": 0.0, "above": 0.0, "all": 0.0, "ref_lost": 0.0, "ref_all": 0.0}
+    for p in per_pose:
         if len(p["s_amb"]):
-            sums["kd_e"] += float(np.abs(p["s_dif"] - p["s_amb"]).mean())
-            sums["kd_m"] += float(np.abs(p["s_dif"] - p["r_amb"]).mean())
-    kd_response = metrics.ratio(sums["kd_e"], sums["kd_m"], empty=1.0)
+            own["lost"] += float(np.abs(p["s_dif"] - p["s_amb"]).mean())
+            own["above"] += float(np.abs(p["s_dif"] - p["r_amb"]).mean())
+            own["all"] += float(np.abs(p["s_dif"]).mean())
+            own["ref_lost"] += float(np.abs(p["r_dif"] - p["r_amb"]).mean())
+            own["ref_all"] += float(np.abs(p["r_dif"]).mean())
+    kd_response = max(
+        metrics.ratio(own["lost"], own["above"], empty=1.0),
+        metrics.ratio(
+            metrics.ratio(own["lost"], own["all"]),
+            metrics.ratio(own["ref_lost"], own["ref_all"]),
+            empty=1.0,
+        ),
+    )
     kd_used = kd_response >= KD_RESPONSE_MIN
     for p in per_pose:
         if not len(p["s_amb"]):
@@ -182,6 +199,8 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         parts["tone"] = ev.tone.bend
     worst = metrics.worst(parts, higher_is_better=False)
     value = parts[worst]
+    if worst == "ambient" and _ambient_falls_off(per_pose):
+        worst = "falloff"  # the ambient term too: a factor of the distance on every term
     text, hint = _explain(worst, a_rel, d_rel)
     if worst == "tone" and ev.tone is not None:
         text = (
@@ -216,6 +235,33 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         # light where the right normal faces away also comes from a wrong normal
         needs=("normal_map",) if worst in ("law", "law_negative") else (),
     )
+
+
+#: The student's ambient term falls off with the distance from the light when its ratio to the
+#: reference's drops with the distance at least this steeply (log-log slope; 1 / d: -1), and the
+#: distance explains most of the ratio's spread (correlation below FALLS_OFF_CORRELATION).
+FALLS_OFF_SLOPE = -0.3
+FALLS_OFF_CORRELATION = -0.6
+
+
+def _ambient_falls_off(per_pose: list[dict[str, np.ndarray]]) -> bool:
+    """Whether the student's ambient is the reference's times a factor that falls off with the
+    distance from the light (an attenuation put on every term, LearnOpenGL's point light)."""
+    ratios, dists = [], []
+    for p in per_pose:
+        if not len(p["s_amb"]):
+            continue
+        own, ref = p["s_amb"] @ metrics.LUMA, p["r_amb"] @ metrics.LUMA
+        ok = (ref > 1e-3) & (own > 1e-4)
+        ratios.append(np.log(own[ok] / ref[ok]))
+        dists.append(np.log(np.maximum(p["dist"][ok], 1e-3)))
+    if not ratios:
+        return False
+    r, d = np.concatenate(ratios), np.concatenate(dists)
+    if len(r) < 50 or float(np.std(d)) < 1e-3 or float(np.std(r)) < 1e-3:
+        return False
+    slope, _ = np.polyfit(d, r, 1)
+    return bool(slope <= FALLS_OFF_SLOPE and np.corrcoef(d, r)[0, 1] <= FALLS_OFF_CORRELATION)
 
 
 def _falloff(ev: Evidence) -> float:
@@ -279,9 +325,10 @@ def _explain(worst: str, a_rel: np.ndarray, d_rel: np.ndarray) -> tuple[str, str
     if worst == "falloff":
         return (
             "the light falls off with the distance from it (an attenuation of your own, such "
-            "as 1 / d or 1 / d^2): the lab's light has none",
-            "Leave the attenuation out: kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor, "
-            "with no factor of the distance.",
+            "as 1 / d, 1 / d^2 or 1 / (c + l d + q d^2)): the lab's light has none",
+            "Leave the attenuation out of every term: kAmbient * albedo + kDiffuse * "
+            "max(dot(n, l), 0.0) * albedo * lightColor + the highlight, with no factor of "
+            "the distance.",
         )
     if worst == "law_negative":
         return (

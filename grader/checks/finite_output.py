@@ -19,6 +19,11 @@ HINT = (
 #: Share of the NaN pixels that must lie where a reference's highlight is zero for the NaN to
 #: be the specular term's pow() of a negative base.
 IN_DARK_LOBE = 0.9
+OVERFLOW_HINT = (
+    "Inf means a value grew past the float range: pow() of a base above 1 with a large "
+    "exponent does it (the half vector must be normalized, h = normalize(l + v), and n too), "
+    "as does a division by a value near 0."
+)
 POW_HINT = (
     "The NaN is where the highlight is zero: the specular term's pow() gets a negative base "
     "there (dot(n, h) or dot(r, v) below 0 on surfaces turned away), which is undefined; clamp "
@@ -44,8 +49,12 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         f"pixels at {where}"
     )
     lobe = _in_dark_lobe(ev)
+    hint = POW_HINT if lobe is not None else None
     if lobe is not None:
         msg += f"; {lobe:.0%} of the NaN pixels lie where the highlight is zero (pow() of a negative base)"
+    elif not _any_nan(ev):
+        msg += "; all of them are +-Inf, none NaN: a value overflowed"
+        hint = OVERFLOW_HINT
     return Measure(
         worst,
         msg,
@@ -55,9 +64,13 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             "worst_share": worst,
             "canonical_bad_renders": in_canonical,
         },
-        hint=POW_HINT if lobe is not None else None,
+        hint=hint,
         blocks_others=in_canonical > 0,  # every check measures the canonical poses
     )
+
+
+def _any_nan(ev: Evidence) -> bool:
+    return any(bool(np.isnan(np.asarray(img)[..., :3]).any()) for img in ev.shown.values())
 
 
 def _in_dark_lobe(ev: Evidence) -> float | None:

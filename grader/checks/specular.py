@@ -146,6 +146,21 @@ CELL = 0.05
 SCALES = (0.25, 1 / 3, 0.5, 2 / 3, 1.0, 1.5, 2.0, 3.0, 4.0)
 SHARPNESS_FITS = 0.15
 SHARPNESS_BETTER = 0.5
+SCALED_HINT = (
+    "Use the uniform shininess itself as the exponent, not a multiple of it: "
+    "pow(max(dot(n, h), 0.0), shininess) (Blinn-Phong) or "
+    "pow(max(dot(reflect(-l, n), v), 0.0), shininess) (Phong); both are accepted as they are."
+)
+#: A highlight that grows with the exponent on this share of the lit surface has a base of
+#: pow() above 1 there (the reference's shrinks everywhere).
+GROWS_SHARE = 0.01
+#: The known mistake of a highlight multiplied by the texture (found by its shape).
+TINTED = "specular-times-albedo"
+TINTED_HINT = (
+    "The highlight is the light's colour, not the surface's: add kSpecular * pow(..) * "
+    "lightColor to albedo * (ambient + diffuse) light, not inside texture * (ambient + diffuse "
+    "+ specular)."
+)
 
 
 def _cells(ev: Evidence, renders: Any, pose: Pose) -> tuple[np.ndarray, np.ndarray]:
@@ -170,7 +185,18 @@ def _cells_of(ev: Evidence, renders: Any, pose: Pose) -> tuple[np.ndarray, np.nd
     return cells, sums / np.maximum(counts, 1)
 
 
-def _stays_put(ev: Evidence) -> bool:
+def view_is_the_cause(ev: Evidence) -> bool:
+    """Whether a wrong highlight is specular_view_dependent's to explain: it stays put on the
+    surface whatever the camera, and no cause in its lobe (a scaled exponent, a tint; a broad
+    lobe changes little between views too) explains it. Both checks ask, so that exactly one
+    of them needs the other."""
+    key = ("view_is_the_cause",)
+    if key not in ev.cache:
+        ev.cache[key] = lobe_cause(ev) is None and stays_put(ev)
+    return bool(ev.cache[key])
+
+
+def stays_put(ev: Evidence) -> bool:
     """Whether the student's highlight is fixed on the surface whatever the camera: the same
     surface points keep their specular value between cameras of one light, where the
     reference's change (its highlight moves)."""
@@ -195,14 +221,25 @@ def _stays_put(ev: Evidence) -> bool:
     return theirs > 0 and mine < STAYS_PUT * theirs
 
 
-def exponent_scale(ev: Evidence) -> tuple[float, str] | None:
-    """The scale of the exponent that makes one reference model's lobe the student's highlight
-    (``pow(.., 4 * shininess)``: 4), with that model; None when no scale but 1 explains it.
-    Fitted on the specular-only render at the default shininess, on the points the reference
-    lights, with the ambient and diffuse light a constant of the student's may leave in."""
+def lobe_cause(ev: Evidence) -> tuple[str, float, str] | None:
+    """What makes a highlight of the right formula differ, measured on its shape: ("scale", k,
+    model) when one reference model's lobe to the power k is the student's highlight
+    (``pow(.., 4 * shininess)``: 4), ("tinted", 1, model) when that lobe times the surface's
+    colour is (the highlight multiplied by the texture); None when neither explains it far
+    better than the lobe as it is. Fitted on the specular-only render at the default
+    shininess, on the points the reference lights, with the ambient and diffuse light a
+    constant of the student's may leave in."""
+    key = ("lobe_cause",)
+    if key not in ev.cache:
+        ev.cache[key] = _lobe_cause(ev)
+    found: tuple[str, float, str] | None = ev.cache[key]
+    return found
+
+
+def _lobe_cause(ev: Evidence) -> tuple[str, float, str] | None:
     ks = float(ev.uniform("specular", "kSpecular"))
     light = float(np.asarray(ev.uniform("specular", "lightColor"), np.float32) @ metrics.LUMA)
-    fits = []  # (error at the best scale, that scale, the model, error at the scale 1)
+    fits: list[tuple[float, str, float, str]] = []  # (error, cause, scale, model)
     for name in ev.refs:
         ys, terms = [], []
         for pose in ev.canonical:
@@ -211,24 +248,43 @@ def exponent_scale(ev: Evidence) -> tuple[float, str] | None:
                 continue
             b = _nm.bases(ev, name, "specular", pose)
             img = metrics.finite(ev.student.at("specular", pose))[..., :3][ev.covered(pose)]
+            albedo = metrics.luminance(ev.albedo(pose))[ev.covered(pose)][sp["lit"]]
             ys.append(img[sp["lit"]] @ metrics.LUMA)
-            terms.append(np.stack([b[k][sp["lit"]] @ metrics.LUMA for k in "ADS"], axis=1))
+            lum = [b[k][sp["lit"]] @ metrics.LUMA for k in "ADS"]
+            terms.append(np.stack([*lum, albedo], axis=1))
         if not ys:
             return None
         y, t = np.concatenate(ys).astype(np.float64), np.concatenate(terms).astype(np.float64)
         lobe = np.clip(t[:, 2] / max(ks * light, 1e-6), 0.0, 1.0)
         size = max(float(np.abs(t[:, 2]).mean()), 1e-6)
-        errors = {}
-        for k in SCALES:
-            x = np.stack([t[:, 0], t[:, 1], lobe**k], axis=1)
-            coef, *_ = np.linalg.lstsq(x, y, rcond=None)
-            errors[k] = float(np.abs(x @ coef - y).mean()) / size
-        k = min(errors, key=errors.__getitem__)
-        fits.append((errors[k], k, name, errors[1.0]))
-    error, k, model, at_one = min(fits)
-    if k == 1.0 or error > SHARPNESS_FITS or error >= SHARPNESS_BETTER * at_one:
+        fits += [(_lobe_error(y, t, lobe**k) / size, "scale", k, name) for k in SCALES]
+        fits.append((_lobe_error(y, t, lobe * t[:, 3]) / size, "tinted", 1.0, name))
+    err, cause, k, model = min(fits)
+    as_it_is = min(f[0] for f in fits if f[1] == "scale" and f[2] == 1.0)
+    if (cause, k) == ("scale", 1.0) or err > SHARPNESS_FITS or err >= SHARPNESS_BETTER * as_it_is:
         return None
-    return k, model
+    return cause, k, model
+
+
+def _grows_with_exponent(ev: Evidence) -> float:
+    """The share of the lit surface where the highlight grows when shininess does (variant
+    specular_sharp against specular): pow() of a base of at most 1 only shrinks, whatever
+    constants the shader uses, so a growing highlight has a base above 1."""
+    grows = total = 0
+    for pose in ev.canonical:
+        lit = _nm.lit_mask(ev, pose)
+        base = metrics.finite(ev.student.at("specular", pose))[..., :3].max(axis=-1)[lit]
+        sharp = metrics.finite(ev.student.at("specular_sharp", pose))[..., :3].max(axis=-1)[lit]
+        grows += int((sharp > 1.05 * base + 1e-3).sum())
+        total += int(lit.sum())
+    return grows / total if total else 0.0
+
+
+def _lobe_error(y: np.ndarray, terms: np.ndarray, lobe: np.ndarray) -> float:
+    """Mean absolute error of y fitted as ambient + diffuse + a weight of ``lobe``."""
+    x = np.stack([terms[:, 0], terms[:, 1], lobe], axis=1)
+    coef, *_ = np.linalg.lstsq(x, y, rcond=None)
+    return float(np.abs(x @ coef - y).mean())
 
 
 def _strength(r: dict[str, float], variant: str) -> float:
@@ -260,6 +316,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     w2 = [r[f"specular2_weight_{c}"] for c in "rgb"]
     unlit = max(r["specular_unlit"], r["specular2_unlit"])
     hint = None
+    tinted = False
     found = max(w1) >= 0.1 or max(w2) >= 0.1
     use = responses(ev)
     ignored: tuple[str, ...] = ()
@@ -268,8 +325,8 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     # the highlight's shape follows the normal: when that is wrong, the failure is normal_map's
     # (a normal that is not decoded can also leave no highlight at all)
     needs: tuple[str, ...] = ("normal_map",)
-    scaled = exponent_scale(ev) if value > params["pass"] and found else None
-    if scaled is None and value > params["pass"] and found and _stays_put(ev):
+    cause = lobe_cause(ev) if value > params["pass"] and found else None
+    if value > params["pass"] and found and view_is_the_cause(ev):
         # a highlight fixed on the surface whatever the camera: the view vector is constant,
         # which also gives it another shape; the cause is specular_view_dependent's to name
         needs = ("normal_map", "specular_view_dependent")
@@ -277,23 +334,35 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         msg = f"specular term matches {reference_phrase(best)} (error {value:.3f})"
     elif not found:
         msg = "no specular highlight found (its fitted strength is below 10 % of the reference's)"
-    elif scaled is not None:
-        # the exponent's scale is measured on the student's render alone: the lobe's shape
-        # explains the error whatever the camera (a broad lobe also changes little between
-        # views, which is not a view vector fixed on the surface)
-        k, model = scaled
+    elif (grows := _grows_with_exponent(ev)) >= GROWS_SHARE:
+        msg = (
+            f"the highlight grows when shininess does on {grows:.0%} of the lit surface: the "
+            "base of pow() is above 1 there (a vector not normalized: h = normalize(l + v), n, "
+            "r or v)"
+        )
+        hint = (
+            "Normalize every vector the highlight uses: h = normalize(l + v) (or r = reflect(-l, "
+            "n)) with n, l and v normalized, so that dot(n, h) is at most 1."
+        )
+    elif cause is not None and cause[0] == "tinted":
+        msg = (
+            f"the highlight has the shape of {reference_phrase(cause[2])}'s term times the "
+            "surface's colour: the specular term is multiplied by the texture"
+        )
+        hint = TINTED_HINT
+        tinted = True
+    elif cause is not None:
+        # the lobe's shape is measured on the student's render alone: it explains the error
+        # whatever the camera (a broad lobe also changes little between views, which is not
+        # a view vector fixed on the surface)
+        _, k, model = cause
         sharp = f"{k:.3g} times as sharp" if k > 1 else f"{1 / k:.3g} times as broad"
         msg = (
             f"the highlight has the shape of {reference_phrase(model)}'s term with another "
             f"exponent: it is {sharp} as pow(.., shininess) makes it, as pow(.., {k:.3g} * "
             "shininess) would be"
         )
-        hint = (
-            "Use the uniform shininess itself as the exponent, not a multiple of it: "
-            "pow(max(dot(n, h), 0.0), shininess) (Blinn-Phong) or "
-            "pow(max(dot(reflect(-l, n), v), 0.0), shininess) (Phong); both are accepted as "
-            "they are."
-        )
+        hint = SCALED_HINT
     elif unlit > params["pass"] and unlit >= max(r["specular"], r["specular2"]):
         msg = (
             f"a highlight appears where the surface faces away from the light (relative error "
@@ -336,6 +405,17 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             f"{np.mean(w2):.2f} at {ev.uniform('specular2', 'kSpecular'):g})"
         )
         hint = RESPONSE_HINTS["kSpecular"]
+        if use["kSpecular"] > IGNORED and abs(np.mean(w1) - np.mean(w2)) < 0.15 * max(
+            abs(np.mean(w1)), 1e-6
+        ):
+            # kSpecular is used and the highlight is off by the same factor at both values:
+            # a factor of the shader's own, which scales the other terms too (base_lighting)
+            msg += ": it follows kSpecular, so a factor of your own scales it"
+            hint = (
+                "Leave factors of your own off the highlight: kSpecular * pow(.., shininess) * "
+                "lightColor alone (no attenuation, no light strength of your own)."
+            )
+            needs = ("normal_map", "base_lighting")
     else:
         msg = f"specular term differs from both reference models (best: {best}, error {value:.2f})"
     if ignored and value > params["pass"]:
@@ -358,5 +438,6 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         },
         hint=hint,
         needs=needs,
-        findings=tuple(RESPONSES[u][1] for u in ignored),
+        findings=tuple(RESPONSES[u][1] for u in ignored) + (TINTED,) * tinted,
+        refutes=("specular-missing",) if found else (),
     )

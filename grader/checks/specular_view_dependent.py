@@ -15,7 +15,7 @@ import itertools
 import numpy as np
 
 from grader import metrics
-from grader.checks import Evidence, Measure, RenderSet, _nm, reference_phrase
+from grader.checks import Evidence, Measure, RenderSet, _nm, reference_phrase, specular
 from grader.scene import Pose
 
 HIGHER_IS_BETTER = False
@@ -154,10 +154,15 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             f"the highlight does not move with the camera as it should: its motion differs from "
             f"the reference's by {value:.0%} (0% is the same motion, 100% a highlight that stays put)"
         )
-    # where the highlight sits follows the normal too: a wrong normal moves it differently
+    # where the highlight sits follows the normal too: a wrong normal moves it differently;
+    # and its shape: a highlight of another shape (an unnormalised half vector, a scaled
+    # exponent) has its centre elsewhere, so a failed specular is the cause, unless the
+    # highlight stays put on the surface whatever the camera (then the view vector is this
+    # check's finding, and specular needs it)
+    view = specular.view_is_the_cause(ev)
     return Measure(
         value,
         msg,
-        {"reference": best, "reference_motion": round(motion, 3)},
-        needs=("normal_map",),  # and, with no highlight at all (above), specular
+        {"reference": best, "reference_motion": round(motion, 3), "stays_put": view},
+        needs=("normal_map",) if view else ("normal_map", "specular"),
     )

@@ -32,6 +32,14 @@ MIN_PX = 20
 NO_CONE = 0.5
 FACING = 0.3  # n.l of the points that say how strong the light is there
 INSIDE = 0.99  # the lab's spot factor of the points inside the inner cone
+#: Less direct light than this share of the reference's in the cone is no light at all.
+NO_LIGHT = 0.1
+NO_LIGHT_HINT = (
+    "Keep the template's spot factor: spot = smoothstep(spotCosOuter, spotCosInner, "
+    "dot(normalize(worldPos - lightPos), lightDir)), the cosine between the axis and the "
+    "direction from the light to the point (not to the light: that one is negative in the "
+    "cone), times kDiffuse * max(dot(n, l), 0.0) * albedo * lightColor."
+)
 AWAY_HINT = (
     "Clamp the diffuse term: kDiffuse * max(dot(n, l), 0.0) * spot * albedo * lightColor. "
     "Where a surface faces away from the light, dot(n, l) is negative and must add nothing."
@@ -69,6 +77,12 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         err["scaled"][1] += metrics.masked_mean(diff, m.outside)
         scale += metrics.masked_mean(m.direct, m.cone, empty=1.0)
     outside_share = _light_outside(ev)
+    own_direct = sum(
+        float(_sm.masks(ev, p).light.direct[_sm.masks(ev, p).cone].sum()) for p in ev.canonical
+    )
+    ref_direct = sum(
+        float(_sm.masks(ev, p).direct[_sm.masks(ev, p).cone].sum()) for p in ev.canonical
+    )
     lit, out = metrics.ratio(err["lit"][0], scale), metrics.ratio(err["lit"][1], scale)
     scaled_in = metrics.ratio(err["scaled"][0], scale)
     scaled = max(scaled_in, metrics.ratio(err["scaled"][1], scale))
@@ -82,6 +96,12 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     hint = None
     if value <= params["pass"]:
         pass
+    elif own_direct < NO_LIGHT * ref_direct:
+        msg += (
+            f": the cone gets no direct light ({own_direct / max(ref_direct, 1e-9):.0%} of the "
+            "reference's): the spot factor or the diffuse term is 0 everywhere"
+        )
+        hint = NO_LIGHT_HINT
     elif outside_share >= NO_CONE:
         msg += (
             f": outside the cone the light is {outside_share:.0%} as strong as inside it "

@@ -88,6 +88,9 @@ class CheckResult:
     #: known mistakes (ids) this check's measure established directly, whatever else the
     #: shader does: a uniform whose change leaves the renders as they were is not used
     findings: tuple[str, ...] = ()
+    #: known mistakes whose premise the measure found false, for the diagnoser of the same
+    #: run (not part of the JSON report)
+    refutes: tuple[str, ...] = field(default=(), compare=False)
 
     def __post_init__(self) -> None:
         if not self.state:

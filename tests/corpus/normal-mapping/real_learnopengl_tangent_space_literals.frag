@@ -1,5 +1,4 @@
 // expect: fail
-// known: specular_view_dependent still fails narrowly on its own (0.21 against 0.2): with the shader's own constants the highlight's centre moves about 20 % differently from the reference's even after its lobe is given the reference's sharpness (it was 38 % before)
 // fails-exactly: base_lighting, specular, image_match
 // diagnosis: shininess-ignored, specular-without-kspecular
 // source: LearnOpenGL, src/5.advanced_lighting/4.normal_mapping/4.normal_mapping.fs (github.com/JoeyDeVries/LearnOpenGL) — the whole fragment shader, renamed only: fs_in.TexCoords->uv, TangentLightPos-TangentFragPos->lightDirTS, TangentViewPos-TangentFragPos->viewDirTS; its literals kept (ambient 0.1, diffuse weight 1, specular vec3(0.2), exponent 32, no light colour)

@@ -41,6 +41,9 @@ variants:
   # brighter of the two is the student's unshadowed light either way.
   lit: {shadow_map: empty}
   lit_occluded: {shadow_map: occluded}
+  # ... and a test that compares depths in other units (scene units, clip z) lights every
+  # point only under a map that stores more than any depth: the brightest of the three
+  lit_far: {shadow_map: far}
   ambient: {kDiffuse: 0.0, shadow_map: empty}
   # no direct light anywhere, whatever constants the shader uses in place of kDiffuse: the
   # light far below the floor, aimed down (every surface faces away from it, every point is
@@ -54,7 +57,7 @@ variants:
   # the student's own ambient term under the tinted light of "scaled": shadowed points must
   # equal it there too (under a white light kAmbient * albedo * lightColor looks right)
   scaled_ambient: {kAmbient: 0.35, kDiffuse: 0.0, lightColor: [1.0, 0.8, 0.55], shadow_map: empty}
-stress_variants: [full, lit, lit_occluded, ambient, unlit]
+stress_variants: [full, lit, lit_occluded, lit_far, ambient, unlit]
 
 light:
   cone_outer: 34.0             # half angle in degrees: spotCosOuter = cos(34°)

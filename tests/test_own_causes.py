@@ -192,3 +192,65 @@ def test_a_not_measured_check_gives_the_fix_of_the_mistake_named_for_its_cause(
     svd = next(c for c in report.checks if c.id == "specular_view_dependent")
     assert svd.state == "not_measured" and svd.cause == "specular", svd.message
     assert svd.hint == f"First fix specular: {report.diagnoses[0].hint}", svd.hint
+
+
+# -- round two: causes a measure can see whatever the rest of the shader does ---------------
+
+
+def test_a_cone_that_is_zero_everywhere_fails_spotlight_alone(graders: dict[str, Grader]) -> None:
+    source = edited(
+        SM,
+        (
+            r"dot\(normalize\(worldPos - lightPos\), lightDir\)",
+            "dot(normalize(lightPos - worldPos), lightDir)",
+        ),
+    )
+    report = _grade(graders, "shadow-mapping", source)
+    spot = next(c for c in report.checks if c.id == "spotlight")
+    assert spot.state == "failed" and spot.hint == spotlight.NO_LIGHT_HINT, spot.message
+    for cid in ("shadows_present", "shadow_placement", "shadow_ambient_only", "no_acne"):
+        c = next(c for c in report.checks if c.id == cid)
+        assert (c.state, c.cause) == ("not_measured", "spotlight"), f"{cid}: {c.message}"
+    assert not report.diagnoses, report.diagnoses  # no mistake of the shadow lookup's
+
+
+def test_an_attenuation_on_every_term_is_base_lightings_and_named(
+    graders: dict[str, Grader],
+) -> None:
+    source = edited(
+        NM,
+        (
+            r"fragColor = vec4\(ambient \+ diffuse \+ specular, 1\.0\);",
+            "float d = length(lightPos - worldPos);\n"
+            "    fragColor = vec4((ambient + diffuse + specular) / (1.0 + 0.09 * d + 0.032 * d * d), 1.0);",
+        ),
+    )
+    report = _grade(graders, "normal-mapping", source)
+    base = next(c for c in report.checks if c.id == "base_lighting")
+    spec = next(c for c in report.checks if c.id == "specular")
+    assert base.state == "failed" and "falls off with the distance" in base.message, base.message
+    assert (spec.state, spec.cause) in (("passed", None), ("not_measured", "base_lighting")), (
+        spec.message
+    )
+
+
+def test_a_half_vector_left_unnormalised_is_named_by_its_highlight(
+    graders: dict[str, Grader],
+) -> None:
+    report = _grade(
+        graders, "normal-mapping", edited(NM, (r"vec3 h = normalize\(l \+ v\);", "vec3 h = l + v;"))
+    )
+    spec = next(c for c in report.checks if c.id == "specular")
+    svd = next(c for c in report.checks if c.id == "specular_view_dependent")
+    assert spec.state == "failed" and "grows when shininess does" in spec.message, spec.message
+    assert (svd.state, svd.cause) == ("not_measured", "specular"), svd.message
+
+
+def test_a_highlight_multiplied_by_the_texture_is_found_by_its_tint(
+    graders: dict[str, Grader],
+) -> None:
+    source = edited(NM, (r"shininess\) \* lightColor;", "shininess) * lightColor * albedo;"))
+    report = _grade(graders, "normal-mapping", source)
+    spec = next(c for c in report.checks if c.id == "specular")
+    assert spec.state == "failed" and spec.findings == (specular.TINTED,), spec.message
+    assert [d.id for d in report.diagnoses] == [specular.TINTED], report.diagnoses

@@ -174,6 +174,23 @@ class Grader:
                 )
         return self._diagnoser
 
+    def evidence(self, student: RenderSet) -> Evidence:
+        """What the checks see of a student's renders beside everything student-independent."""
+        fixed = self.fixed()
+        return Evidence(
+            self.exercise,
+            self.scene,
+            self.canonical,
+            self.scene.select("stress"),
+            student,
+            fixed.refs,
+            fixed.template,
+            fixed.gbuffer,
+            fixed=fixed.derived,
+            readings=fixed.readings,
+            analyses=fixed.analyses,
+        )
+
     def time_limit(self) -> TimeLimit:
         """How long one submission may take here: ``--timeout``, else derived from what the
         reference's renders cost on this machine at this size (see grader.limits)."""
@@ -248,20 +265,7 @@ class Grader:
             )
             return Graded(report)
         t = time.perf_counter()
-        ev = Evidence(
-            self.exercise,
-            self.scene,
-            self.canonical,
-            self.scene.select("stress"),
-            student,
-            fixed.refs,
-            fixed.template,
-            fixed.gbuffer,
-            fixed=fixed.derived,
-            readings=fixed.readings,
-            analyses=fixed.analyses,
-        )
-        ev = undo_tone(ev)
+        ev = undo_tone(self.evidence(student))
         try:
             results = run_checks(ev, self.rubric, language=sub.language)
         except CheckCrashed as exc:  # our bug: no grade is better than a wrong one

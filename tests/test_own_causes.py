@@ -22,7 +22,7 @@ from pathlib import Path
 import pytest
 from edits import edited
 
-from grader.checks import Evidence, shadow_placement, specular, spotlight
+from grader.checks import shadow_placement, specular, spotlight
 from grader.engine import Grader
 from grader.report.model import Report
 from grader.settings import Settings
@@ -160,20 +160,7 @@ def test_an_exponent_scaled_from_shininess_is_named(
 @pytest.mark.parametrize("name", ["blinn", "phong"])
 def test_a_right_highlight_has_no_cause_in_its_lobe(graders: dict[str, Grader], name: str) -> None:
     g = graders["normal-mapping"]
-    fixed = g.fixed()
-    ev = Evidence(
-        g.exercise,
-        g.scene,
-        g.canonical,
-        g.scene.select("stress"),
-        fixed.refs[name],  # the reference itself as the student
-        fixed.refs,
-        fixed.template,
-        fixed.gbuffer,
-        fixed=fixed.derived,
-        readings=fixed.readings,
-        analyses=fixed.analyses,
-    )
+    ev = g.evidence(g.fixed().refs[name])  # the reference itself as the student
     assert specular.lobe_cause(ev) is None
 
 

@@ -237,26 +237,18 @@ def lobe_cause(ev: Evidence) -> tuple[str, float, str] | None:
 
 
 def _lobe_cause(ev: Evidence) -> tuple[str, float, str] | None:
-    ks = float(ev.uniform("specular", "kSpecular"))
-    light = float(np.asarray(ev.uniform("specular", "lightColor"), np.float32) @ metrics.LUMA)
     fits: list[tuple[float, str, float, str]] = []  # (error, cause, scale, model)
     for name in ev.refs:
-        ys, terms = [], []
+        ys = []
         for pose in ev.canonical:
             sp = _split(ev, name, "specular", pose)
-            if not len(sp["lit"]):
-                continue
-            b = _nm.bases(ev, name, "specular", pose)
-            img = metrics.finite(ev.student.at("specular", pose))[..., :3][ev.covered(pose)]
-            albedo = metrics.luminance(ev.albedo(pose))[ev.covered(pose)][sp["lit"]]
-            ys.append(img[sp["lit"]] @ metrics.LUMA)
-            lum = [b[k][sp["lit"]] @ metrics.LUMA for k in "ADS"]
-            terms.append(np.stack([*lum, albedo], axis=1))
+            if len(sp["lit"]):
+                img = metrics.finite(ev.student.at("specular", pose))[..., :3][ev.covered(pose)]
+                ys.append(img[sp["lit"]] @ metrics.LUMA)
         if not ys:
             return None
-        y, t = np.concatenate(ys).astype(np.float64), np.concatenate(terms).astype(np.float64)
-        lobe = np.clip(t[:, 2] / max(ks * light, 1e-6), 0.0, 1.0)
-        size = max(float(np.abs(t[:, 2]).mean()), 1e-6)
+        t, lobe, size, pick = ev.once(("lobe_terms", name), lambda name=name: _lobe_terms(ev, name))
+        y = np.concatenate(ys).astype(np.float64)[pick]
         fits += [(_lobe_error(y, t, lobe**k) / size, "scale", k, name) for k in SCALES]
         fits.append((_lobe_error(y, t, lobe * t[:, 3]) / size, "tinted", 1.0, name))
     err, cause, k, model = min(fits)
@@ -264,6 +256,34 @@ def _lobe_cause(ev: Evidence) -> tuple[str, float, str] | None:
     if (cause, k) == ("scale", 1.0) or err > SHARPNESS_FITS or err >= SHARPNESS_BETTER * as_it_is:
         return None
     return cause, k, model
+
+
+#: lobe_cause fits at most this many of the lit points (evenly spread): 18 fits per student.
+LOBE_POINTS = 6000
+
+
+def _lobe_terms(ev: Evidence, name: str) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
+    """The reference side of lobe_cause, once per Grader: its ambient, diffuse and specular
+    luminance and the albedo's on the points it lights, (points, 4); its lobe without
+    kSpecular and the light (0..1); the highlight's mean size; which of the lit points are
+    fitted (LOBE_POINTS)."""
+    ks = float(ev.uniform("specular", "kSpecular"))
+    light = float(np.asarray(ev.uniform("specular", "lightColor"), np.float32) @ metrics.LUMA)
+    terms = []
+    for pose in ev.canonical:
+        sp = _split(ev, name, "specular", pose)
+        if not len(sp["lit"]):
+            continue
+        b = _nm.bases(ev, name, "specular", pose)
+        albedo = metrics.luminance(ev.albedo(pose))[ev.covered(pose)][sp["lit"]]
+        lum = [b[k][sp["lit"]] @ metrics.LUMA for k in "ADS"]
+        terms.append(np.stack([*lum, albedo], axis=1))
+    t = np.concatenate(terms).astype(np.float64)
+    pick = np.linspace(0, len(t) - 1, min(len(t), LOBE_POINTS)).astype(np.int64)
+    size = max(float(np.abs(t[:, 2]).mean()), 1e-6)
+    t = t[pick]
+    lobe = np.clip(t[:, 2] / max(ks * light, 1e-6), 0.0, 1.0)
+    return t, lobe, size, pick
 
 
 def _grows_with_exponent(ev: Evidence) -> float:
@@ -281,9 +301,11 @@ def _grows_with_exponent(ev: Evidence) -> float:
 
 
 def _lobe_error(y: np.ndarray, terms: np.ndarray, lobe: np.ndarray) -> float:
-    """Mean absolute error of y fitted as ambient + diffuse + a weight of ``lobe``."""
+    """Mean absolute error of y fitted as ambient + diffuse + a weight of ``lobe`` (least
+    squares through the 3 x 3 normal equations: many fits of one student)."""
     x = np.stack([terms[:, 0], terms[:, 1], lobe], axis=1)
-    coef, *_ = np.linalg.lstsq(x, y, rcond=None)
+    gram = x.T @ x
+    coef = np.linalg.solve(gram + 1e-9 * np.trace(gram) * np.eye(3), x.T @ y)
     return float(np.abs(x @ coef - y).mean())
 
 

@@ -159,7 +159,8 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     # exponent) has its centre elsewhere, so a failed specular is the cause, unless the
     # highlight stays put on the surface whatever the camera (then the view vector is this
     # check's finding, and specular needs it)
-    view = specular.view_is_the_cause(ev)
+    # (asked only when this check fails: a passed check needs nothing, and the question costs)
+    view = value > params["pass"] and specular.view_is_the_cause(ev)
     return Measure(
         value,
         msg,

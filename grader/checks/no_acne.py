@@ -3,6 +3,9 @@
 Share of the points that the reference lights for every accepted bias (and with none) that the
 student darkens noticeably, worst over all poses, stress poses included (grazing light is where
 acne shows). Points within EDGE_PX pixels of a shadow are left out: soft edges (PCF) are not acne.
+Misplaced shadows darken lit points too, so a failure here is shadow_placement's, unless the
+student's test compares a depth larger than the map's (_sm.compares_deeper): then the lit
+surfaces shadow themselves, which is acne whatever else is wrong.
 """
 
 from __future__ import annotations

@@ -6,6 +6,10 @@ none) could change the verdict. A soft edge's half-dark pixels (PCF) next to the
 edge belong to neither side: a pixel the student darkens only partly, within EDGE_PX of the
 reference's shadow edge, is left out (a hard shadow moved by a texel has no such pixels and is
 still judged whole). Value: the lowest IoU over the canonical poses.
+
+The hint names the cause the masks show: a test that compares a depth larger than the map's
+(_sm.compares_deeper: lit surfaces shadow themselves), shadow missing just behind its occluder
+(a bias too large), else the lookup.
 """
 
 from __future__ import annotations
@@ -74,8 +78,9 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     hint = None
     if value < params["pass"] and _sm.compares_deeper(ev):
         msg += (
-            "; the shadows hold the reference's and darken lit surfaces besides: the surfaces "
-            "shadow themselves"
+            "; lit surfaces shadow themselves: the depth compared is larger than the one the "
+            "map stores (under a flat shadow map, where every lookup reads the same depth, the "
+            "test still shadows the points in front of it)"
         )
         hint = SELF_HINT
     elif value < params["pass"] and contact[worst] >= CONTACT_SHARE:

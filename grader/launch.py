@@ -13,6 +13,7 @@ process (tests, CliRunner) forks nothing of its own accord.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 
@@ -38,21 +39,29 @@ def _command(args: list[str]) -> str | None:
 
 def _prestart() -> None:
     global _started
+    with contextlib.suppress(OSError):  # no fork here: the command starts its worker itself
+        _started = fork_worker(preload=True)
+
+
+def fork_worker(*, preload: bool) -> tuple[int, int, int]:
+    """Fork a child running grader.worker's loop on two new pipes: (pid, request pipe, answer
+    pipe), the parent's ends. Here, not in grader.worker, so that the console script forks
+    before it imports anything. ``preload``: see worker.child_main."""
     to_r, to_w = os.pipe()
     from_r, from_w = os.pipe()
     try:
         pid = os.fork()
-    except OSError:  # no fork here: the command starts its worker itself, later
+    except OSError:
         for fd in (to_r, to_w, from_r, from_w):
             os.close(fd)
-        return
+        raise
     if pid == 0:
-        from grader import worker  # the child: never returns into the command line
+        from grader import worker  # the child: never returns into the caller's code
 
-        worker.child_main(to_r, from_w, close=(to_w, from_r), preload=True)
+        worker.child_main(to_r, from_w, close=(to_w, from_r), preload=preload)
     os.close(to_r)
     os.close(from_w)
-    _started = (pid, to_w, from_r)
+    return pid, to_w, from_r
 
 
 def take() -> tuple[int, int, int] | None:

@@ -107,7 +107,7 @@ class Scene:
     poses: tuple[Pose, ...]
     variants: dict[str, dict[str, UniformValue]]
     stress_variants: tuple[str, ...]
-    shadow_maps: dict[str, str]  # variant -> "empty" / "occluded" / "probe" flat map (else "scene")
+    shadow_maps: dict[str, str]  # variant -> its flat map (a FLAT_MAPS kind; else "scene")
     digest: str
     readings: tuple[Reading, ...] = ()
 

@@ -358,14 +358,9 @@ class WorkerProcess:
     def fork(cls) -> WorkerProcess:
         """A forked child running :func:`serve`: no interpreter start. Only without a GL
         context in this process (see the module doc)."""
-        to_r, to_w = os.pipe()
-        from_r, from_w = os.pipe()
-        pid = os.fork()
-        if pid == 0:
-            child_main(to_r, from_w, close=(to_w, from_r))
-        os.close(to_r)
-        os.close(from_w)
-        return cls(pid, to_w, from_r)
+        from grader import launch
+
+        return cls(*launch.fork_worker(preload=False))
 
     # -- talking ------------------------------------------------------------------------
     def send(self, msg: dict[str, Any]) -> None:

@@ -187,9 +187,9 @@ def _compares_deeper(ev: Evidence) -> bool:
             return False
         m = masks(ev, pose)
         z = metrics.finite(depths[pose.name])
-        full = metrics.luminance(ev.student.at("probe", pose))
         own = metrics.luminance(unshadowed(ev, pose))
-        loses = (own - full) / np.maximum(m.light.direct, 1e-3) > m.threshold
+        probed = metrics.luminance(ev.student.at("probe", pose))
+        loses = _darkening(own, probed, m.light.direct) > m.threshold
         front = m.light.shows & (z < probe - PROBE_LIT)
         behind = m.light.shows & (z > probe + PROBE_SHADOWED)
         n_lit, dark = n_lit + int(front.sum()), dark + int((loses & front).sum())
@@ -233,6 +233,11 @@ def shadow_depth(ev: Evidence) -> float:
     return float(ev.cache[key])
 
 
+def _darkening(own: np.ndarray, shadowed: np.ndarray, direct: np.ndarray) -> np.ndarray:
+    """The share of their direct light each pixel lost in a render (luminances)."""
+    return np.where(own > 1e-4, (own - shadowed) / np.maximum(direct, 1e-3), 0.0)
+
+
 @dataclass(frozen=True)
 class OwnLight:
     """The student's own light at one pose, each pixel's (luminance unless said)."""
@@ -263,7 +268,7 @@ def own_light(ev: Evidence, pose: Pose) -> OwnLight:
         # scales by the spot factor or by distance is dark there and still their ambient.
         keeps_light = (own - amb) <= 0.5 * own * f["direct_share"] + 1e-4
         pick_unlit = (unlit < amb) & keeps_light
-        ambient = np.minimum(amb, unlit)
+        ambient = np.where(pick_unlit, unlit, amb)
         ambient_rgb = np.where(pick_unlit[..., None], unlit_rgb, amb_rgb)
         cone = f["cone"]
         takes = (own - ambient) >= 0.5 * own * f["direct_share"]
@@ -281,7 +286,7 @@ def own_light(ev: Evidence, pose: Pose) -> OwnLight:
         else:
             usable = ~pick_unlit
         direct = own - ambient
-        darkening = np.where(own > 1e-4, (own - full) / np.maximum(direct, 1e-3), 0.0)
+        darkening = _darkening(own, full, direct)
         ev.cache[key] = OwnLight(
             ambient=np.asarray(ambient, np.float32),
             ambient_usable=np.asarray(usable, bool),

@@ -43,7 +43,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
         {"per_pose": {k: round(v, 4) for k, v in shares.items()}},
         # no shadow at all is no acne only vacuously: then shadows_present's failure counts;
         # shadows in the wrong place darken lit points too: that is shadow_placement's finding,
-        # unless the student's shadows hold the reference's (then lit surfaces shadow
+        # unless the test compares a depth larger than the map's (then lit surfaces shadow
         # themselves: acne, whatever else is wrong)
         needs=(
             ("shadows_present",)

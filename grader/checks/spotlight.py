@@ -54,7 +54,7 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
     ref = next(iter(ev.refs.values()))
     err = {"lit": [0.0, 0.0], "scaled": [0.0, 0.0]}  # [lit points, outside the cone]
     away = darker = outside_darker = 0.0  # facing away; the signed errors, for the message
-    scale = 0.0
+    scale = own_direct = ref_direct = 0.0
     for pose in ev.canonical:
         m = _sm.masks(ev, pose)
         # nothing shadowed: a wrong shadow lookup is the shadow checks' business, not the cone's
@@ -76,13 +76,9 @@ def measure(ev: Evidence, params: dict[str, float]) -> Measure:
             err["scaled"][0] += metrics.masked_mean(diff, open_cone)
         err["scaled"][1] += metrics.masked_mean(diff, m.outside)
         scale += metrics.masked_mean(m.direct, m.cone, empty=1.0)
+        own_direct += float(m.light.direct[m.cone].sum())
+        ref_direct += float(m.direct[m.cone].sum())
     outside_share = _light_outside(ev)
-    own_direct = sum(
-        float(_sm.masks(ev, p).light.direct[_sm.masks(ev, p).cone].sum()) for p in ev.canonical
-    )
-    ref_direct = sum(
-        float(_sm.masks(ev, p).direct[_sm.masks(ev, p).cone].sum()) for p in ev.canonical
-    )
     lit, out = metrics.ratio(err["lit"][0], scale), metrics.ratio(err["lit"][1], scale)
     scaled_in = metrics.ratio(err["scaled"][0], scale)
     scaled = max(scaled_in, metrics.ratio(err["scaled"][1], scale))
